@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what gsx needs to build and test, from Debian 12's packages. Safe to run again.
+# Usage: scripts/install-deps.sh [--peers]   (--peers adds the tools benchmarks compare against)
+set -euo pipefail
+packages=(build-essential cmake g++ clang-format pkg-config
+  libeigen3-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libboost-graph-dev
+  libspdlog-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib)
+if [[ "${1:-}" == "--peers" ]]; then
+  packages+=(liggghts python3-networkx python3-igraph)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""; [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
