@@ -1,17 +1,34 @@
 #pragma once
-// Each subcommand of `gsx` lives in its own file and registers itself here.
+// Each subcommand of `gsx` lives in its own file (cli/<verb>_command.cpp) and exposes one
+// registration function, declared here and called from main.cpp:
+//   void add_<verb>_command(CLI::App& app, int& exit_code);
+// The callback sets exit_code; errors the user can fix are reported by throwing gsx::cli::UserError
+// (or a subclass), which main() prints and maps to its exit code.
 #include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
 
 namespace gsx::cli {
 
 // Exit codes by kind of error, so scripts can tell them apart.
 enum ExitCode : int {
   kOk = 0,
-  kFailure = 1,    // a stage or run failed
-  kUsage = 2,      // bad command line
-  kBadInput = 3,   // invalid experiment, scene or data file
-  kLocked = 4,     // workdir owned by another gsx process
+  kFailure = 1,   // a stage or run failed
+  kUsage = 2,     // bad command line
+  kBadInput = 3,  // invalid experiment, scene or data file
+  kLocked = 4,    // workdir owned by another gsx process
   kInterrupted = 130,
+};
+
+// An error in what the user gave (a file, a field, an option): printed as is, no stack of causes.
+class UserError : public std::runtime_error {
+ public:
+  explicit UserError(const std::string& message, int exit_code = kBadInput)
+      : std::runtime_error(message), exit_code_(exit_code) {}
+  int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
 };
 
 }  // namespace gsx::cli
