@@ -1,0 +1,44 @@
+#pragma once
+// Cell list + Verlet list with a skin. The list holds every pair i < j whose (minimum-image)
+// distance is below r_i + r_j + skin, except two members of the same rigid body; it is rebuilt
+// when the largest displacement since the last build exceeds skin / 2, so no pair can come into
+// contact unseen. Pairs are sorted by (i, j). For the deterministic gather, every particle also
+// gets its incident pairs ordered by partner id.
+#include <cstdint>
+#include <vector>
+
+#include "gsx/dem/box.hpp"
+#include "gsx/dem/particles.hpp"
+
+namespace gsx::dem {
+
+class NeighborList {
+ public:
+  // Builds the list with `threads` OpenMP threads (the result does not depend on it).
+  void build(const Particles& particles, const Box& box, double skin, int threads);
+  // True when some particle moved more than skin / 2 since the last build (or never built).
+  bool needs_rebuild(const Particles& particles, const Box& box, int threads) const;
+
+  std::size_t pair_count() const { return first_.size(); }
+  const std::vector<std::int32_t>& first() const { return first_; }    // i of each pair
+  const std::vector<std::int32_t>& second() const { return second_; }  // j of each pair, j > i
+  // Pairs whose first particle is i: [pair_begin()[i], pair_begin()[i + 1]).
+  const std::vector<std::int32_t>& pair_begin() const { return pair_begin_; }
+  // Incident pairs of particle i, by ascending partner id:
+  // incidence()[incidence_begin()[i] .. incidence_begin()[i + 1]); each is a pair index.
+  const std::vector<std::int32_t>& incidence_begin() const { return incidence_begin_; }
+  const std::vector<std::int32_t>& incidence() const { return incidence_; }
+  double skin() const { return skin_; }
+  std::uint64_t builds() const { return builds_; }
+
+ private:
+  std::vector<std::int32_t> first_, second_, pair_begin_;
+  std::vector<std::int32_t> incidence_begin_, incidence_;
+  std::vector<Vec3> position_at_build_;
+  // Cell grid scratch (kept to avoid reallocating at every build).
+  std::vector<std::int32_t> cell_begin_, cell_particles_, particle_cell_, count_;
+  double skin_ = 0;
+  std::uint64_t builds_ = 0;
+};
+
+}  // namespace gsx::dem

@@ -1,0 +1,180 @@
+// The time loop (velocity Verlet) in the order documented in world.hpp, and the neighbour-list
+// update that hands the tangential history over from the old list to the new one.
+#include <algorithm>
+#include <cmath>
+
+#include "gsx/dem/world.hpp"
+
+namespace gsx::dem {
+
+void World::step() {
+  if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
+  half_kick();
+  drift();
+  wrap_free_particles();
+  place_members();
+  update_neighbors(false);
+  compute_forces(true);
+  records_valid_ = true;
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    if (controllers_[k]) controllers_[k](*this, bodies_[k]);
+  }
+  half_kick();
+  ++step_;
+  time_ += params_.timestep;
+  for (const StepObserver& observer : observers_) observer(*this);
+}
+
+void World::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step();
+}
+
+void World::half_kick() {
+  const double h = 0.5 * params_.timestep;
+  Particles& p = particles_;
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
+  for (long long i = 0; i < n; ++i) {
+    if (p.body[i] >= 0) continue;
+    p.velocity[i] += (h / p.mass[i]) * p.force[i];
+    p.angular_velocity[i] += (h / p.inertia[i]) * p.torque[i];
+  }
+  for (RigidBody& b : bodies_) {
+    for (int a = 0; a < 3; ++a) {
+      if (b.motion[a] != AxisMotion::kFree) continue;
+      const double total = b.contact_force[a] + b.external_force[a] + b.mass * params_.gravity[a];
+      b.velocity[a] += (h / b.mass) * total;
+    }
+  }
+}
+
+void World::drift() {
+  const double dt = params_.timestep;
+  Particles& p = particles_;
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
+  for (long long i = 0; i < n; ++i) {
+    if (p.body[i] < 0) p.position[i] += dt * p.velocity[i];
+  }
+  for (RigidBody& b : bodies_) {
+    for (int a = 0; a < 3; ++a) {
+      if (b.motion[a] == AxisMotion::kFixed) {
+        b.velocity[a] = 0;
+      } else {
+        b.position[a] += dt * b.velocity[a];
+      }
+    }
+  }
+}
+
+void World::wrap_free_particles() {
+  const Box& box = params_.box;
+  Particles& p = particles_;
+  for (int a = 0; a < 3; ++a) {
+    if (!box.periodic[a]) continue;
+    const double lo = box.lo[a];
+    const double hi = box.hi[a];
+    const double l = hi - lo;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.body[i] >= 0) continue;
+      double& x = p.position[i][a];
+      if (x >= hi || x < lo) {
+        const double k = std::floor((x - lo) / l);
+        x -= k * l;
+        if (x >= hi) x -= l;  // rounding at the upper edge
+        if (x < lo) x = lo;
+        p.image[i][a] += static_cast<std::int32_t>(k);
+      }
+    }
+  }
+}
+
+void World::place_members() {
+  const Box& box = params_.box;
+  Particles& p = particles_;
+  for (const RigidBody& b : bodies_) {
+    for (std::size_t m = 0; m < b.members.size(); ++m) {
+      const std::int32_t i = b.members[m];
+      Vec3 x = b.position + b.member_offsets[m];
+      std::array<std::int32_t, 3> image{0, 0, 0};
+      for (int a = 0; a < 3; ++a) {
+        if (!box.periodic[a]) continue;
+        const double l = box.hi[a] - box.lo[a];
+        const double k = std::floor((x[a] - box.lo[a]) / l);
+        x[a] -= k * l;
+        if (x[a] >= box.hi[a]) x[a] -= l;
+        if (x[a] < box.lo[a]) x[a] = box.lo[a];
+        image[a] = static_cast<std::int32_t>(k);
+      }
+      p.position[i] = x;
+      p.image[i] = image;
+      p.velocity[i] = b.velocity;
+      p.angular_velocity[i].setZero();
+    }
+  }
+}
+
+void World::update_neighbors(bool force_rebuild) {
+  if (!force_rebuild && !neighbors_.needs_rebuild(particles_, params_.box, threads_)) return;
+  // Keep the old list's history to hand it over.
+  old_second_ = neighbors_.second();
+  old_pair_begin_ = neighbors_.pair_begin();
+  old_xi_.swap(pair_xi_);
+  old_touching_.swap(pair_touching_);
+  neighbors_.build(particles_, params_.box, params_.skin, threads_);
+  const std::size_t pairs = neighbors_.pair_count();
+  pair_xi_.assign(pairs, Vec3::Zero());
+  pair_touching_.assign(pairs, 0);
+  pair_result_.resize(pairs);
+  pair_scalars_.resize(pairs);
+  wall_force_.resize(particles_.size() * walls_.size());
+  if (old_pair_begin_.size() != particles_.size() + 1) return;  // first build
+  const std::int32_t* begin = neighbors_.pair_begin().data();
+  const std::int32_t* second = neighbors_.second().data();
+  const long long n = static_cast<long long>(particles_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
+  for (long long i = 0; i < n; ++i) {
+    std::int32_t o = old_pair_begin_[i];
+    const std::int32_t o_end = old_pair_begin_[i + 1];
+    for (std::int32_t q = begin[i]; q < begin[i + 1] && o < o_end; ++q) {
+      while (o < o_end && old_second_[o] < second[q]) ++o;
+      if (o < o_end && old_second_[o] == second[q]) {
+        pair_xi_[q] = old_xi_[o];
+        pair_touching_[q] = old_touching_[o];
+      }
+    }
+  }
+}
+
+void World::apply_pending_history() {
+  const std::int32_t* begin = neighbors_.pair_begin().data();
+  const std::vector<std::int32_t>& second = neighbors_.second();
+  const std::size_t nw = walls_.size();
+  for (const ContactHistoryEntry& e : pending_history_) {
+    if (e.i < 0 || static_cast<std::size_t>(e.i) >= particles_.size()) {
+      throw ConfigError("contact history: particle " + std::to_string(e.i) + " does not exist");
+    }
+    if (e.j < 0) {
+      const int k = wall_of_partner(e.j);
+      if (static_cast<std::size_t>(k) >= nw) {
+        throw ConfigError("contact history: wall " + std::to_string(k) + " does not exist");
+      }
+      wall_xi_[static_cast<std::size_t>(e.i) * nw + k] = e.xi;
+      wall_touching_[static_cast<std::size_t>(e.i) * nw + k] = 1;
+      continue;
+    }
+    const auto first = second.begin() + begin[e.i];
+    const auto last = second.begin() + begin[e.i + 1];
+    const auto it = std::lower_bound(first, last, e.j);
+    if (it == last || *it != e.j) {
+      throw ConfigError("contact history: particles " + std::to_string(e.i) + " and " +
+                        std::to_string(e.j) + " are not neighbours in the restored state");
+    }
+    const std::size_t q = static_cast<std::size_t>(it - second.begin());
+    pair_xi_[q] = e.xi;
+    pair_touching_[q] = 1;
+  }
+  pending_history_.clear();
+}
+
+}  // namespace gsx::dem
