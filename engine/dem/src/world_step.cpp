@@ -20,6 +20,9 @@ void World::step() {
     if (controllers_[k]) controllers_[k](*this, bodies_[k]);
   }
   half_kick();
+  for (const RigidBody& b : bodies_) {
+    for (std::int32_t i : b.members) particles_.velocity[i] = b.velocity;
+  }
   ++step_;
   time_ += params_.timestep;
   for (const StepObserver& observer : observers_) observer(*this);

@@ -1,6 +1,7 @@
 #pragma once
 // Basic types of the DEM engine. SI units everywhere.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <stdexcept>
 #include <string>

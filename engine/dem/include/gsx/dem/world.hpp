@@ -11,7 +11,7 @@
 //   6. forces      contact forces and torques (eqs. 3-8, damping from the half-step velocities),
 //                  gravity on free grains, body sums
 //   7. controllers each body's controller, in body order (may set external_force, velocity)
-//   8. half-kick   as 1, with the new forces
+//   8. half-kick   as 1, with the new forces (members take their body's new velocity)
 //   9. clock       step += 1, time += dt
 //  10. observers   in the order they were added
 //
