@@ -23,7 +23,7 @@ struct ResponseOptions {
 };
 
 struct EventResponse {
-  double peak = 0.0;        // extreme of x in the window, in the expected direction
+  double peak = 0.0;  // extreme of x in the window, in the expected direction
   double t_peak = 0.0;
   double background = 0.0;  // median of x over the stick phase before the event
   double noise = 0.0;       // robust std of x over that stick phase
@@ -47,7 +47,7 @@ RunResponse event_response(std::span<const SlipEvent> events, std::span<const do
 struct CrossCorrelation {
   std::vector<double> r;  // Pearson correlation at lags -max_lag..max_lag (index lag + max_lag)
   int max_lag = 0;
-  int best_lag = 0;       // lag of the largest r; positive: x lags behind -dmu/dt
+  int best_lag = 0;  // lag of the largest r; positive: x lags behind -dmu/dt
   double best_r = 0.0;
 };
 

@@ -1,0 +1,69 @@
+#pragma once
+// Brandes' algorithm (Brandes 2001) run for kLanes sources at once: one level-synchronous
+// breadth-first sweep carries kLanes independent lanes (distance, path count, dependency) per
+// node, so each adjacency list is read once per batch instead of once per source and the lane
+// arithmetic vectorises. Both sweeps PULL: a node sums over its neighbours in adjacency order,
+// masked by level, so every lane's floating-point operations are the same as if its source ran
+// alone; a source's contribution therefore depends only on the graph and the source.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fixed_point_totals.hpp"
+#include "traversal_graph.hpp"
+
+namespace gsx::network::detail {
+
+inline constexpr int kLanes = 8;
+
+class BatchedBrandes {
+ public:
+  explicit BatchedBrandes(const TraversalGraph& graph);
+
+  // Adds sign times the dependencies and path lengths of up to kLanes distinct sources
+  // (internal ids) to totals, which are indexed by internal id.
+  void run(std::span<const std::uint32_t> sources, std::int64_t sign, FixedPointTotals& totals);
+
+ private:
+  // GCC/Clang vector types: one value per lane, lowered to AVX-512, AVX2 or SSE2 as available.
+  // Distances are 64-bit so that comparisons give masks of the width of the doubles.
+  typedef std::int64_t LaneInts __attribute__((vector_size(8 * kLanes)));
+  typedef double LaneDoubles __attribute__((vector_size(8 * kLanes)));
+  using LaneMask = std::uint32_t;
+  static LaneMask bits(LaneInts mask);
+
+  void start(std::span<const std::uint32_t> sources);
+  // Forward sweeps: both fill dist_, sigma_ and the level lists. Push adds path counts in the
+  // order nodes were reached, which depends on the batch, so it is used only while every count
+  // stays below 2^53, where double sums of integers are exact and order cannot matter; returns
+  // false otherwise. Pull sums in adjacency order and is always deterministic.
+  bool forward_push();
+  void forward_pull();
+  bool end_level(std::size_t level_end, std::int64_t d);
+  void backward(FixedPointTotals& totals, std::int64_t sign);
+  void reset();
+  std::uint32_t next_stamp();
+
+  const TraversalGraph& graph_;
+  std::vector<LaneInts> dist_;        // hops from each lane's source; kUnreached if not reached
+  std::vector<LaneDoubles> sigma_;    // shortest-path counts; 0 where not reached
+  std::vector<LaneMask> reached_;     // lanes whose distance is known, as bits
+  std::vector<LaneDoubles> coef_;     // (1 + delta) / sigma, filled by the backward sweep
+  std::vector<std::uint32_t> stamp_;  // de-duplication of nodes added to a level
+  std::uint32_t stamp_now_ = 0;
+  // Nodes with at least one lane at each level; level d is [level_begin_[d], level_begin_[d+1]).
+  // Sized for the worst case (every node at kLanes levels), so appends need no checks.
+  std::vector<std::uint32_t> level_nodes_;
+  std::size_t level_size_ = 0;
+  std::vector<std::size_t> level_begin_;
+  std::int64_t path_sum_ = 0;
+  std::int64_t pairs_ = 0;
+};
+
+// Sum of sign * contribution over the given sources (internal ids, best in increasing order so
+// batches are compact), in parallel batches; the result is indexed by ORIGINAL node id.
+FixedPointTotals sum_sources(const TraversalGraph& graph, std::span<const std::uint32_t> sources,
+                             std::int64_t sign, int threads);
+
+}  // namespace gsx::network::detail

@@ -1,0 +1,15 @@
+# Unit tests of gsx_network (engine) and of `gsx network` (pipeline/network_io, the CLI).
+set(GSX_NETWORK_FIXTURES ${PROJECT_SOURCE_DIR}/tests/fixtures/network)
+
+function(gsx_network_test name)
+  cmake_parse_arguments(ARG "" "LABELS" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main gsx_compiler_policy)
+  target_compile_definitions(${name} PRIVATE GSX_NETWORK_FIXTURES="${GSX_NETWORK_FIXTURES}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gsx_network_test(test_network_engine LABELS unit
+  SOURCES contact_graph_test.cpp betweenness_small_graphs_test.cpp
+          betweenness_random_graphs_test.cpp betweenness_fixture_test.cpp
+  LIBS gsx_network)
