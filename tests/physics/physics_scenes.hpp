@@ -36,10 +36,10 @@ inline HertzImpact hertz_impact(double y_eff, double r_eff, double m_eff, double
   return h;
 }
 
-// About n_side^2 * layers glass grains (r in [45, 50] um) on a jittered lattice between a
-// frictional floor and frictionless z walls, periodic in x, with gravity, random velocities and
+// n_side^2 * layers glass grains (r in [50.0, 50.2] um, slightly overlapping) on a lattice between
+// a frictional floor and frictionless z walls, periodic in x, with gravity, random velocities and
 // spins, and a top plate (rigid body: prescribed x velocity, free in y under a load).
-inline World dense_world(int threads, double skin, int n_side = 12, int layers = 7) {
+inline World dense_world(int threads, double skin, int n_side = 10, int layers = 6) {
   WorldParams p;
   const double a = 100e-6;
   p.box = {{0, 0, 0}, {n_side * a, (layers + 2) * a, n_side * a}, {true, false, false}};
@@ -55,9 +55,9 @@ inline World dense_world(int threads, double skin, int n_side = 12, int layers =
     for (int iz = 0; iz < n_side; ++iz) {
       for (int ix = 0; ix < n_side; ++ix) {
         ParticleSpec s;
-        s.position = {(ix + 0.5) * a + 1e-6 * u(rng), (l + 0.5) * a + 1e-6 * u(rng),
-                      (iz + 0.5) * a + 1e-6 * u(rng)};
-        s.radius = 47.5e-6 + 2.6e-6 * u(rng);
+        s.position = {(ix + 0.5) * a + 0.05e-6 * u(rng), (l + 0.5) * a + 0.05e-6 * u(rng),
+                      (iz + 0.5) * a + 0.05e-6 * u(rng)};
+        s.radius = 50.1e-6 + 0.1e-6 * u(rng);
         s.velocity = {0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)};
         s.angular_velocity = {2e3 * u(rng), 2e3 * u(rng), 2e3 * u(rng)};
         const int id = w.add_particle(s);

@@ -24,8 +24,13 @@ double damping_prefactor(double restitution) {
 
 HertzHistoryParams make_hertz_history_params(const Material& a, const Material& b,
                                              const PairCoefficients& pair) {
-  return {equivalent_youngs_modulus(a, b), equivalent_shear_modulus(a, b),
-          damping_prefactor(pair.restitution), pair.friction};
+  HertzHistoryParams p;
+  p.youngs_modulus = equivalent_youngs_modulus(a, b);
+  p.shear_modulus = equivalent_shear_modulus(a, b);
+  p.damping_prefactor = damping_prefactor(pair.restitution);
+  p.friction = pair.friction;
+  p.tangential_damping_ratio = std::sqrt(4.0 * p.shear_modulus / p.youngs_modulus);
+  return p;
 }
 
 }  // namespace gsx::dem

@@ -45,7 +45,7 @@ void World::compute_forces(bool update_history) {
     }
     const double dist = std::sqrt(dist2);
     ContactKinematics c;
-    c.normal = d / dist;
+    c.normal = d * (1.0 / dist);
     c.overlap = rsum - dist;
     const double ai = p.radius[i] - 0.5 * c.overlap;
     const double aj = p.radius[j] - 0.5 * c.overlap;
@@ -58,7 +58,7 @@ void World::compute_forces(bool update_history) {
     pair_touching_[q] = 1;
     const Vec3 arm = c.normal.cross(f.tangential);
     pair_result_[q] = {f.force, -ai * arm, -aj * arm};
-    pair_scalars_[q] = {c.overlap, f.normal, f.tangential.norm()};
+    pair_scalars_[q] = {c.overlap, f.normal, f.tangential.squaredNorm()};
   }
 
   const std::int32_t* inc_begin = neighbors_.incidence_begin().data();
@@ -111,7 +111,7 @@ void World::compute_forces(bool update_history) {
       const HertzHistoryParams& params = wall_params_[k * nm + p.material[i]];
       const ContactForce f = evaluate_hertz_history(params, c, dt, update_history, wall_xi_[slot]);
       wall_touching_[slot] = 1;
-      wall_scalars_[slot] = {c.overlap, f.normal, f.tangential.norm()};
+      wall_scalars_[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
       wall_force_[slot] = f.force;
       force += f.force;
       torque -= ai * c.normal.cross(f.tangential);

@@ -51,7 +51,7 @@ std::vector<ContactRecord> World::contacts() const {
       r.j = j;
       r.overlap = s.overlap;
       r.fn = s.fn;
-      r.ft = s.ft;
+      r.ft = std::sqrt(s.ft_squared);
       r.kn = (4.0 / 3.0) * params.youngs_modulus * sqrt_rd;
       r.kt = 8.0 * params.shear_modulus * sqrt_rd;
       r.normal = params_.box.minimum_image(p.position[i] - p.position[j]).normalized();
@@ -69,7 +69,7 @@ std::vector<ContactRecord> World::contacts() const {
       r.j = wall_partner(static_cast<int>(k));
       r.overlap = s.overlap;
       r.fn = s.fn;
-      r.ft = s.ft;
+      r.ft = std::sqrt(s.ft_squared);
       r.kn = (4.0 / 3.0) * params.youngs_modulus * sqrt_rd;
       r.kt = 8.0 * params.shear_modulus * sqrt_rd;
       r.normal = walls_[k].normal;

@@ -29,6 +29,8 @@ struct HertzHistoryParams {
   double shear_modulus = 0;      // G*
   double damping_prefactor = 0;  // see damping_prefactor()
   double friction = 0;           // mu_c; 0 means no tangential force at all
+  // c_t / c_n = sqrt(8 G* / (2 Y*)), the same for every contact of the pair (eqs. 7-8).
+  double tangential_damping_ratio = 0;
 };
 
 HertzHistoryParams make_hertz_history_params(const Material& a, const Material& b,

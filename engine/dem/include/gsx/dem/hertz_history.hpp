@@ -40,8 +40,10 @@ struct ContactForce {
 
 // Evaluates one contact. `xi` is the tangential history (in/out); it is incremented by v_t dt
 // when update_history is true (false only for the force evaluation at set-up, as LIGGGHTS).
-inline ContactForce evaluate_hertz_history(const HertzHistoryParams& p, const ContactKinematics& c,
-                                           double dt, bool update_history, Vec3& xi) {
+[[gnu::always_inline]] inline ContactForce evaluate_hertz_history(const HertzHistoryParams& p,
+                                                                  const ContactKinematics& c,
+                                                                  double dt, bool update_history,
+                                                                  Vec3& xi) {
   ContactForce out;
   const Vec3& n = c.normal;
   const double vn = c.velocity.dot(n);
@@ -49,7 +51,8 @@ inline ContactForce evaluate_hertz_history(const HertzHistoryParams& p, const Co
   const double sqrt_rd = std::sqrt(c.radius * c.overlap);
   const double kn = (4.0 / 3.0) * p.youngs_modulus * sqrt_rd;
   const double kt = 8.0 * p.shear_modulus * sqrt_rd;
-  const double cn = p.damping_prefactor * std::sqrt(2.0 * p.youngs_modulus * c.mass * sqrt_rd);
+  // c = A sqrt(S m*) with S = 2 Y* sqrt(R* delta) (normal) or 8 G* sqrt(R* delta) (tangential).
+  const double cn = p.damping_prefactor * std::sqrt(2.0 * p.youngs_modulus * sqrt_rd * c.mass);
   const double fn = kn * c.overlap - cn * vn;
   out.normal = fn;
   out.kn = kn;
@@ -65,18 +68,15 @@ inline ContactForce evaluate_hertz_history(const HertzHistoryParams& p, const Co
     xi -= xi.dot(n) * n;
   }
   Vec3 ft = -kt * xi;
-  const double spring = kt * xi.norm();
+  const double spring2 = kt * kt * xi.squaredNorm();
   const double cap = p.friction * std::abs(fn);
-  if (spring > cap) {
+  if (spring2 > cap * cap) {
     out.sliding = true;
-    if (spring != 0) {
-      ft *= cap / spring;
-      xi = -ft / kt;
-    } else {
-      ft.setZero();
-    }
+    // spring2 > 0 here since cap >= 0.
+    ft *= cap / std::sqrt(spring2);
+    xi = -ft / kt;
   } else {
-    const double ct = p.damping_prefactor * std::sqrt(8.0 * p.shear_modulus * c.mass * sqrt_rd);
+    const double ct = p.tangential_damping_ratio * cn;  // = A sqrt(8 G* m* sqrt(R* delta))
     ft -= ct * vt;
   }
   out.tangential = ft;

@@ -108,7 +108,7 @@ class World {
     Vec3 torque_j;
   };
   struct ContactScalars {  // for records
-    double overlap, fn, ft;
+    double overlap, fn, ft_squared;
   };
 
   void prepare();
