@@ -17,7 +17,7 @@ namespace gsx::network {
 struct SamplingOptions {
   std::size_t sources = 256;  // k; clamped to N
   std::uint64_t seed = 1;
-  BetweennessOptions betweenness;
+  BetweennessOptions betweenness{};
 };
 
 struct ApproximateBetweenness {

@@ -38,9 +38,10 @@ struct RunResponse {
   double spike_fraction = 0.0;        // events with spike == true / events
 };
 
-// x sampled at times tx (strictly increasing). The stick phase of event k runs from the end of
-// event k-1 (or the first sample) to t_start - window. Events without samples in their window
-// or stick phase get a response with spike = false and NaN values.
+// x sampled at times tx (strictly increasing, same length as x; std::invalid_argument
+// otherwise). The stick phase of event k runs from t_end + window of event k-1 (or the first
+// sample) to t_start - window of event k. An event without samples in its window or its stick
+// phase gets spike = false and NaN values.
 RunResponse event_response(std::span<const SlipEvent> events, std::span<const double> tx,
                            std::span<const double> x, const ResponseOptions& options);
 

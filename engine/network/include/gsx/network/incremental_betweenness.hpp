@@ -14,7 +14,7 @@
 namespace gsx::network {
 
 struct IncrementalOptions {
-  BetweennessOptions betweenness;
+  BetweennessOptions betweenness{};
   // Recomputing an affected source costs two traversals (old and new graph), so incremental
   // pays off only when fewer than about half of the sources are affected.
   double max_affected_fraction = 0.4;

@@ -1,0 +1,74 @@
+#include "gsx/network/measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "components.hpp"
+
+namespace gsx::network {
+namespace {
+
+// Quantile of sorted values with linear interpolation between order statistics (Hyndman and
+// Fan type 7, the default of numpy and R).
+double quantile(const std::vector<double>& sorted, double level) {
+  if (sorted.empty()) return 0.0;
+  const double position = level * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  const double weight = position - static_cast<double>(below);
+  return sorted[below] + weight * (sorted[above] - sorted[below]);
+}
+
+}  // namespace
+
+SnapshotAnalysis summarize(const Snapshot& snapshot, const ContactGraph& graph,
+                           const Betweenness& betweenness) {
+  const std::size_t n = graph.node_count();
+  if (betweenness.b.size() != n) {
+    throw std::invalid_argument("summarize: betweenness of another graph (" +
+                                std::to_string(betweenness.b.size()) + " nodes, graph has " +
+                                std::to_string(n) + ")");
+  }
+  SnapshotAnalysis analysis;
+  ParticleMeasures& particles = analysis.particles;
+  particles.b = betweenness.b;
+  particles.z.resize(n);
+  for (NodeId v = 0; v < n; ++v) particles.z[v] = graph.degree(v);
+  particles.pe = potential_energy(snapshot, graph);
+
+  SnapshotSummary& summary = analysis.summary;
+  summary.nodes = n;
+  summary.contacts = graph.edge_count();
+  if (n > 0) {
+    const double count = static_cast<double>(n);
+    summary.b_mean = std::accumulate(particles.b.begin(), particles.b.end(), 0.0) / count;
+    summary.z_mean = 2.0 * static_cast<double>(graph.edge_count()) / count;
+    const auto below_2 = std::count_if(particles.z.begin(), particles.z.end(),
+                                       [](std::uint32_t z) { return z < 2; });
+    const auto isolated = std::count(particles.z.begin(), particles.z.end(), 0u);
+    summary.rattler_fraction_z_below_2 = static_cast<double>(below_2) / count;
+    summary.rattler_fraction_z0 = static_cast<double>(isolated) / count;
+  }
+  std::vector<double> sorted = particles.b;
+  std::sort(sorted.begin(), sorted.end());
+  summary.b_max = sorted.empty() ? 0.0 : sorted.back();
+  for (std::size_t q = 0; q < kBQuantileLevels.size(); ++q)
+    summary.b_quantiles[q] = quantile(sorted, kBQuantileLevels[q]);
+  const detail::ComponentCount components = detail::count_components(graph);
+  summary.components = components.components;
+  summary.largest_component = components.largest;
+  summary.mean_path_length = betweenness.mean_path_length();
+  summary.has_pe = !particles.pe.empty();
+  summary.pe_total = std::accumulate(particles.pe.begin(), particles.pe.end(), 0.0);
+  summary.b_ccdf = ccdf(particles.b, ccdf_grid());
+  return analysis;
+}
+
+SnapshotAnalysis analyze_snapshot(const Snapshot& snapshot, const BetweennessOptions& options) {
+  const ContactGraph graph = ContactGraph::from_snapshot(snapshot);
+  return summarize(snapshot, graph, exact_betweenness(graph, options));
+}
+
+}  // namespace gsx::network
