@@ -101,8 +101,8 @@ TEST(Packing, RefusesBadInputNamingTheField) {
 }
 
 TEST(Packing, MeanSphereVolumeMatchesTheUniformDiameterIntegral) {
-  // pi/6 (150^4 - 90^4) / (4 * 60) um^3 = 9.6128e5 um^3.
-  EXPECT_NEAR(mean_sphere_volume(90e-6, 150e-6), 9.6128e-13, 1e-16);
+  // pi/6 (150^4 - 90^4) / (4 * 60) um^3 = 9.6133e5 um^3.
+  EXPECT_NEAR(mean_sphere_volume(90e-6, 150e-6), 9.61327e-13, 1e-18);
   EXPECT_DOUBLE_EQ(mean_sphere_volume(1.0, 1.0), std::acos(-1.0) / 6.0);
 }
 
@@ -112,18 +112,22 @@ TEST(PlateGrains, TileThePlaneSeamlesslyWithNarrowGaps) {
   layout.depth_z = 0.8e-3;
   layout.y = 1e-3;
   const SpherePacking g = make_plate_grains(layout);
-  // The paper's plates: 92 x 7 = 644 grains (notes/liggghts.md).
-  ASSERT_EQ(g.positions.size(), 644u);
+  // 92 columns of 120 um; rows at z = 75 .. 725 um, 6 of them 130 um apart.
+  ASSERT_EQ(g.positions.size(), 92u * 6u);
   const double dx = 11e-3 / 92;
   for (std::size_t i = 0; i < g.positions.size(); ++i) {
     EXPECT_EQ(g.positions[i].y(), 1e-3);
+    EXPECT_GE(g.positions[i].z() - g.radii[i], 0.0);
+    EXPECT_LE(g.positions[i].z() + g.radii[i], layout.depth_z);
     EXPECT_GE(2 * g.radii[i], layout.d_min);
     EXPECT_LE(2 * g.radii[i], layout.d_max);
   }
   // The first and last columns are one spacing apart across the periodic face.
   EXPECT_NEAR(g.positions.front().x() + 11e-3 - g.positions.back().x(), dx, 1e-15);
-  // Neighbours 120 um apart with radii >= 45 um leave gaps < 30 um: no gouge grain passes.
-  EXPECT_LT(dx - layout.d_min, layout.d_min);
+  // The widest hole, in the middle of four grains, is narrower than the smallest gouge grain.
+  const double dz = g.positions[1].z() - g.positions[0].z();
+  EXPECT_NEAR(dz, 130e-6, 1e-12);
+  EXPECT_LT(std::hypot(dx / 2, dz / 2) - layout.d_min / 2, layout.d_min / 2);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // The grains of a corrugated plate: one layer of spheres on a regular x-z grid in the plane
 // y = const, with diameters drawn uniform in [d_min, d_max], later glued to a rigid body.
-// Grid spacings divide the box exactly, so the plate is seamless across the periodic x faces.
+// The x spacing divides length_x exactly, so the plate is seamless across the periodic x faces;
+// the rows span z in [d_max/2, depth_z - d_max/2], clear of the z walls.
 #include <cstdint>
 
 #include "gsx/dem/packing.hpp"

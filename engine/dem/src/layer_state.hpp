@@ -1,0 +1,56 @@
+#pragma once
+// The state of a ShearedLayer (private to the engine): the World and everything the layer adds
+// to it. Particle order: gouge grains [0, grain_count), then the bottom plate's grains, then the
+// top plate's; body 0 is the bottom plate, body 1 the top plate.
+#include <cstdint>
+#include <memory>
+
+#include "gsx/dem/layer.hpp"
+#include "gsx/dem/world.hpp"
+
+namespace gsx::dem::detail {
+
+inline constexpr int kBottomPlate = 0;
+inline constexpr int kTopPlate = 1;
+
+struct LayerState {
+  LayerSpec spec;
+  LayerLoad load;
+  ConsolidationParams consolidation;
+  ShearParams shear;
+  LayerPhase phase = LayerPhase::kPacked;
+  std::unique_ptr<World> world;
+
+  // Saved in the checkpoint:
+  std::uint64_t consolidation_start_step = 0;
+  int consecutive_checks_met = 0;
+  std::uint64_t shear_start_step = 0;
+  double plate_x_at_shear_start = 0;  // top plate reference x (unwrapped) when the shear began
+  bool quasi_static = true;
+  double max_inertial_number = 0;
+
+  // Derived from the particles (recomputed on load):
+  double gouge_volume = 0;
+  double mean_diameter = 0;
+
+  double area() const { return spec.length_x * spec.depth_z; }
+  double load_force() const {
+    return load.protocol == LoadingProtocol::kConstantPressure ? load.normal_stress * area()
+                                                               : load.normal_force;
+  }
+  // The driver's x displacement after `step` (the drive moves from the shear start on).
+  double drive_displacement(std::uint64_t step) const {
+    if (phase != LayerPhase::kShearing) return 0;
+    return shear.velocity * static_cast<double>(step - shear_start_step) * world->params().timestep;
+  }
+};
+
+// Installs the top plate's drive-spring controller (eq.: F_x = k (x_driver - x_plate)).
+void install_drive_controller(LayerState& state, World& world);
+// Recomputes gouge_volume and mean_diameter from the particles.
+void compute_derived(LayerState& state);
+
+LayerSample measure_sample(const LayerState& state);
+LayerSnapshot take_snapshot(const LayerState& state);
+
+}  // namespace gsx::dem::detail

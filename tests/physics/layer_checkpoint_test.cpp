@@ -1,0 +1,128 @@
+// Continuing a sheared layer from a checkpoint is bit-identical to never stopping, with the
+// drive spring, the servo load and the contact history in play, and whatever the thread count.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gsx/dem/checkpoint_file.hpp"
+#include "gsx/dem/layer.hpp"
+#include "gsx/dem/world.hpp"
+
+namespace gsx::dem {
+namespace {
+
+LayerSpec small_layer() {
+  LayerSpec spec;
+  spec.grain_count = 200;
+  spec.length_x = 1.2e-3;
+  spec.thickness_y = 0.6e-3;
+  spec.depth_z = 0.6e-3;
+  spec.seed = 11;
+  return spec;
+}
+
+ConsolidationParams quick_consolidation() {
+  ConsolidationParams c;
+  c.max_duration = 8e-4;  // compressed and loaded; full equilibrium is not needed here
+  return c;
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+bool same_bits(const LayerSample& a, const LayerSample& b) {
+  const double x[] = {a.time,      a.shear_displacement, a.shear_force,  a.normal_force,    a.mu,
+                      a.thickness, a.kinetic_energy,     a.coordination, a.plate_velocity_x};
+  const double y[] = {b.time,      b.shear_displacement, b.shear_force,  b.normal_force,    b.mu,
+                      b.thickness, b.kinetic_energy,     b.coordination, b.plate_velocity_x};
+  return a.step == b.step && std::memcmp(x, y, sizeof x) == 0;
+}
+
+void expect_identical(const ShearedLayer& a, const ShearedLayer& b) {
+  const Particles& p = a.world().particles();
+  const Particles& q = b.world().particles();
+  EXPECT_EQ(a.world().step_count(), b.world().step_count());
+  EXPECT_TRUE(same_bits(p.position, q.position));
+  EXPECT_TRUE(same_bits(p.velocity, q.velocity));
+  EXPECT_TRUE(same_bits(p.angular_velocity, q.angular_velocity));
+  EXPECT_TRUE(same_bits(p.force, q.force));
+  const auto ha = a.world().contact_history();
+  const auto hb = b.world().contact_history();
+  ASSERT_EQ(ha.size(), hb.size());
+  for (std::size_t k = 0; k < ha.size(); ++k) {
+    EXPECT_EQ(ha[k].i, hb[k].i);
+    EXPECT_EQ(ha[k].j, hb[k].j);
+    EXPECT_EQ(std::memcmp(&ha[k].xi, &hb[k].xi, sizeof(Vec3)), 0);
+  }
+  EXPECT_TRUE(same_bits(a.sample(), b.sample()));
+}
+
+class LayerCheckpoint : public ::testing::TestWithParam<bool> {};
+
+TEST_P(LayerCheckpoint, ResumeIsBitIdenticalToNeverStopping) {
+  const bool drive_spring = GetParam();
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gsx_layer_checkpoint_" + std::to_string(::getpid()) + ".ckpt");
+  ShearParams shear;
+  shear.velocity = 0.05;
+  shear.drive_stiffness = drive_spring ? 2e3 : 0;
+  shear.sample_interval = 100 * 15e-9;
+
+  ShearedLayer straight = ShearedLayer::pack(small_layer(), 1);
+  straight.consolidate(LayerLoad{}, quick_consolidation());
+  straight.start_shear(shear);
+  std::vector<LayerSample> rows_straight;
+  LayerCallbacks record;
+  record.on_sample = [&](const LayerSample& s) { rows_straight.push_back(s); };
+  straight.advance(1500, record);
+  straight.save(path);
+  straight.advance(1500, record);
+
+  // Resumed on two threads from the checkpoint written at step 1500 of the shear.
+  ShearedLayer resumed = ShearedLayer::load(path, 2);
+  std::filesystem::remove(path);
+  ASSERT_EQ(resumed.phase(), LayerPhase::kShearing);
+  std::vector<LayerSample> rows_resumed;
+  LayerCallbacks record_resumed;
+  record_resumed.on_sample = [&](const LayerSample& s) { rows_resumed.push_back(s); };
+  resumed.advance(1500, record_resumed);
+
+  expect_identical(straight, resumed);
+  ASSERT_EQ(rows_resumed.size(), 15u);
+  ASSERT_EQ(rows_straight.size(), 30u);
+  for (std::size_t k = 0; k < rows_resumed.size(); ++k) {
+    EXPECT_TRUE(same_bits(rows_straight[15 + k], rows_resumed[k])) << "row " << k;
+  }
+  // The plate moved and the gouge carried load: the comparison was not of a frozen system.
+  EXPECT_GT(rows_resumed.back().shear_displacement, 0.0);
+  EXPECT_GT(rows_resumed.back().normal_force, 0.0);
+  EXPECT_GT(resumed.world().contact_history().size(), 100u);
+}
+
+INSTANTIATE_TEST_SUITE_P(DisplacementAndSpring, LayerCheckpoint, ::testing::Values(false, true));
+
+TEST(LayerCheckpointFile, CorruptCheckpointIsRefused) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gsx_layer_corrupt_" + std::to_string(::getpid()) + ".ckpt");
+  ShearedLayer layer = ShearedLayer::pack(small_layer(), 1);
+  layer.save(path);
+  {
+    std::FILE* f = std::fopen(path.c_str(), "r+b");
+    ASSERT_NE(f, nullptr);
+    std::fseek(f, 1000, SEEK_SET);
+    std::fputc(0x5a, f);
+    std::fclose(f);
+  }
+  EXPECT_THROW(ShearedLayer::load(path), CheckpointError);
+  std::filesystem::resize_file(path, 100);
+  EXPECT_THROW(ShearedLayer::load(path), CheckpointError);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gsx::dem
