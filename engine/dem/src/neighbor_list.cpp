@@ -110,7 +110,7 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
     }
   };
   const long long count = static_cast<long long>(n);
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) if (count >= 512)
   for (long long i = 0; i < count; ++i) {
     std::int32_t k = 0;
     visit(static_cast<std::size_t>(i), [&](std::int32_t) { ++k; });
@@ -120,7 +120,7 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
   const std::size_t pairs = static_cast<std::size_t>(pair_begin_[n]);
   first_.resize(pairs);
   second_.resize(pairs);
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) if (count >= 512)
   for (long long i = 0; i < count; ++i) {
     std::int32_t k = pair_begin_[i];
     visit(static_cast<std::size_t>(i), [&](std::int32_t j) { second_[k++] = j; });
@@ -158,7 +158,9 @@ bool NeighborList::needs_rebuild(const Particles& particles, const Box& box, int
   const double limit = 0.25 * skin_ * skin_;
   const long long count = static_cast<long long>(particles.size());
   double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst) num_threads(threads)
+#pragma omp parallel for schedule(static) reduction(max      \
+                                                    : worst) \
+    num_threads(threads) if (count >= 512)
   for (long long i = 0; i < count; ++i) {
     const Vec3 d = box.minimum_image(particles.position[i] - position_at_build_[i]);
     worst = std::max(worst, d.squaredNorm());
