@@ -15,3 +15,6 @@ gsx_network_test(test_network_engine LABELS unit
           incremental_betweenness_test.cpp approximate_betweenness_test.cpp measures_test.cpp
           slip_events_test.cpp event_response_test.cpp
   LIBS gsx_network)
+
+# The CSV reader and the command live in gsx_pipeline.
+gsx_network_test(test_network_cli LABELS unit SOURCES network_cli_test.cpp LIBS gsx_pipeline)
