@@ -76,6 +76,8 @@ class ShearedLayer {
   const LayerLoad& load() const;
   const ShearParams& shear_params() const;
   double load_force() const;  // N, the applied normal load
+  // The step at which start_shear() was called (0 before); shear steps done = step - this.
+  std::uint64_t shear_start_step() const;
   const World& world() const;
   // Counters of the quasi-static monitor (over the shear so far).
   double max_inertial_number() const;
