@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # README's first command: installs dependencies, builds gsx, runs experiments/quickstart.json
-# into runs/quickstart (resumes if it was interrupted) and says where the results are.
+# into runs/quickstart (resumes if it was interrupted: run it again) and says where the database
+# and the figures are. Usage: scripts/quickstart.sh   (GSX_WORKDIR=... to choose the workdir)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh release
+gsx=build/release/pipeline/gsx
 workdir="${GSX_WORKDIR:-runs/quickstart}"
-build/release/pipeline/gsx run experiments/quickstart.json --workdir "$workdir"
+"$gsx" run experiments/quickstart.json --workdir "$workdir"
+"$gsx" status --workdir "$workdir"
 echo
-echo "Results database: $workdir/gsx.sqlite   Figures: $workdir/figures/"
-echo "Try: build/release/pipeline/gsx query --workdir $workdir \"SELECT * FROM runs\""
+echo "Results database: $workdir/gsx.sqlite"
+echo "Figures:          $workdir/figures/ (friction_b_*.svg: mu and b-bar against time)"
+echo "Try:"
+echo "  $gsx query --workdir $workdir \"SELECT event_index, t_start, mu_drop, b_mean_before, b_mean_peak FROM run_slip_events\""

@@ -31,4 +31,13 @@ class UserError : public std::runtime_error {
   int exit_code_;
 };
 
+// Registration functions, one per subcommand (cli/<verb>_command.cpp).
+void add_run_command(CLI::App& app, int& exit_code);
+void add_status_command(CLI::App& app, int& exit_code);
+void add_query_command(CLI::App& app, int& exit_code);
+void add_validate_command(CLI::App& app, int& exit_code);
+void add_dag_command(CLI::App& app, int& exit_code);
+void add_report_command(CLI::App& app, int& exit_code);
+void add_worker_command(CLI::App& app, int& exit_code);
+
 }  // namespace gsx::cli

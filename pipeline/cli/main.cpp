@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = gsx::cli::kOk;
   // Subcommands register here, one line each.
+  gsx::cli::add_run_command(app, exit_code);
+  gsx::cli::add_status_command(app, exit_code);
+  gsx::cli::add_query_command(app, exit_code);
+  gsx::cli::add_validate_command(app, exit_code);
+  gsx::cli::add_dag_command(app, exit_code);
+  gsx::cli::add_report_command(app, exit_code);
+  gsx::cli::add_worker_command(app, exit_code);
+  gsx::cli::remember_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

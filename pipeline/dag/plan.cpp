@@ -1,0 +1,117 @@
+#include "dag/plan.hpp"
+
+#include <cmath>
+
+namespace gsx::dag {
+namespace {
+
+using nlohmann::json;
+
+json pick(const json& config, std::initializer_list<const char*> names) {
+  json out = json::object();
+  for (const char* name : names) {
+    if (config.contains(name)) out[name] = config[name];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::size_t Plan::add(Stage stage) {
+  if (auto existing = find(stage.key)) {
+    auto& placements = stages_[*existing].placements;
+    placements.insert(placements.end(), stage.placements.begin(), stage.placements.end());
+    return *existing;
+  }
+  const std::size_t index = stages_.size();
+  for (const auto& input : stage.inputs) dependents_[index_.at(input)].push_back(index);
+  index_.emplace(stage.key, index);
+  stages_.push_back(std::move(stage));
+  dependents_.emplace_back();
+  return index;
+}
+
+std::optional<std::size_t> Plan::find(const std::string& key) const {
+  const auto it = index_.find(key);
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<std::size_t> Plan::input_indices(std::size_t index) const {
+  std::vector<std::size_t> inputs;
+  for (const auto& key : stages_[index].inputs) inputs.push_back(index_.at(key));
+  return inputs;
+}
+
+std::size_t shear_segment_count(const json& config) {
+  const double displacement = config["shear"]["displacement"].get<double>();
+  const double segment = config["shear"]["segment_displacement"].get<double>();
+  // A relative tolerance keeps 0.1 / 0.02 at five segments despite rounding.
+  return static_cast<std::size_t>(std::ceil(displacement / segment * (1.0 - 1e-12)));
+}
+
+Plan build_plan(const experiment::Experiment& experiment, const std::string& physics_version) {
+  Plan plan;
+  std::vector<std::string> events_keys;
+  auto make = [&](StageKind kind, json params, std::vector<std::string> inputs, int threads,
+                  std::size_t run, std::string role) {
+    Stage stage;
+    stage.key = stage_key(kind, params, inputs, physics_version);
+    stage.kind = kind;
+    stage.params = std::move(params);
+    stage.inputs = std::move(inputs);
+    stage.threads = threads;
+    stage.placements.push_back({run, std::move(role)});
+    const std::string key = stage.key;
+    plan.add(std::move(stage));
+    return key;
+  };
+  for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
+    const json& c = experiment.runs[r].config;
+    const int dem_threads = experiment.shear_threads;
+    const std::string pack = make(
+        StageKind::pack,
+        pick(c, {"material", "particles", "box", "plates", "seed", "timestep", "neighbour_skin"}),
+        {}, dem_threads, r, "pack");
+    json consolidate_params = pick(c, {"loading", "consolidation"});
+    consolidate_params["sample_interval"] = c["outputs"]["sample_interval"];
+    std::string previous = make(StageKind::consolidate, std::move(consolidate_params), {pack},
+                                dem_threads, r, "consolidate");
+    json shear_params = pick(c, {"outputs"});
+    shear_params["velocity"] = c["shear"]["velocity"];
+    shear_params["drive_stiffness"] = c["shear"]["drive_stiffness"];
+    shear_params["segment_displacement"] = c["shear"]["segment_displacement"];
+    std::vector<std::string> shear_keys;
+    std::vector<std::string> analyze_keys;
+    const std::size_t segments = shear_segment_count(c);
+    for (std::size_t k = 0; k < segments; ++k) {
+      json params = shear_params;
+      params["segment"] = k;
+      previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
+                      "shear/" + std::to_string(k));
+      shear_keys.push_back(previous);
+      analyze_keys.push_back(make(StageKind::analyze, json::object(), {previous},
+                                  experiment.analyze_threads, r, "analyze/" + std::to_string(k)));
+    }
+    std::vector<std::string> events_inputs = shear_keys;
+    events_inputs.insert(events_inputs.end(), analyze_keys.begin(), analyze_keys.end());
+    events_keys.push_back(
+        make(StageKind::events, c["analysis"], std::move(events_inputs), 1, r, "events"));
+  }
+  json report_params = json::object();
+  report_params["experiment"] = experiment.name;
+  json labels = json::array();
+  for (const auto& run : experiment.runs) labels.push_back(run.label);
+  report_params["runs"] = std::move(labels);
+  Stage report;
+  report.kind = StageKind::report;
+  report.key = stage_key(StageKind::report, report_params, events_keys, physics_version);
+  report.params = std::move(report_params);
+  report.inputs = std::move(events_keys);
+  for (std::size_t r = 0; r < experiment.runs.size(); ++r)
+    report.placements.push_back({r, "report"});
+  plan.add(std::move(report));
+  return plan;
+}
+
+}  // namespace gsx::dag

@@ -1,0 +1,75 @@
+#include "exec/manifest.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "util/atomic_file.hpp"
+#include "util/sha256.hpp"
+
+namespace gsx::exec {
+
+using nlohmann::json;
+
+void write_manifest(const std::filesystem::path& stage_dir, const Manifest& manifest) {
+  json artifacts = json::array();
+  for (const auto& a : manifest.artifacts) {
+    artifacts.push_back({{"path", a.path}, {"sha256", a.sha256}, {"bytes", a.bytes}});
+  }
+  const json document{{"stage_key", manifest.stage_key},
+                      {"kind", manifest.kind},
+                      {"artifacts", artifacts},
+                      {"tables", manifest.tables},
+                      {"host", manifest.host},
+                      {"threads", manifest.threads},
+                      {"command_line", manifest.command_line},
+                      {"started_at", manifest.started_at},
+                      {"finished_at", manifest.finished_at},
+                      {"wall_seconds", manifest.wall_seconds},
+                      {"cpu_seconds", manifest.cpu_seconds},
+                      {"peak_memory_bytes", manifest.peak_memory_bytes}};
+  util::write_file_atomically(stage_dir / kManifestFile, document.dump(2) + "\n");
+}
+
+std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir) {
+  const auto path = stage_dir / kManifestFile;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    const json document = json::parse(util::read_text_file(path));
+    Manifest manifest;
+    manifest.stage_key = document.at("stage_key").get<std::string>();
+    manifest.kind = document.at("kind").get<std::string>();
+    for (const auto& a : document.at("artifacts")) {
+      manifest.artifacts.push_back({a.at("path").get<std::string>(),
+                                    a.at("sha256").get<std::string>(),
+                                    a.at("bytes").get<std::uint64_t>()});
+    }
+    manifest.tables = document.at("tables").get<std::map<std::string, std::string>>();
+    manifest.host = document.at("host").get<std::string>();
+    manifest.threads = document.at("threads").get<int>();
+    manifest.command_line = document.at("command_line").get<std::string>();
+    manifest.cpu_seconds = document.at("cpu_seconds").get<double>();
+    manifest.peak_memory_bytes = document.at("peak_memory_bytes").get<std::int64_t>();
+    manifest.started_at = document.at("started_at").get<std::string>();
+    manifest.finished_at = document.at("finished_at").get<std::string>();
+    manifest.wall_seconds = document.at("wall_seconds").get<double>();
+    return manifest;
+  } catch (const json::exception& e) {
+    throw std::runtime_error("malformed manifest " + path.string() + ": " + e.what());
+  }
+}
+
+std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
+                                           const Manifest& manifest) {
+  std::vector<std::string> damaged;
+  for (const auto& artifact : manifest.artifacts) {
+    const auto path = stage_dir / artifact.path;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error) ||
+        std::filesystem::file_size(path, error) != artifact.bytes ||
+        util::sha256_file(path) != artifact.sha256) {
+      damaged.push_back(artifact.path);
+    }
+  }
+  return damaged;
+}
+
+}  // namespace gsx::exec

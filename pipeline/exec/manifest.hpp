@@ -1,0 +1,45 @@
+#pragma once
+// A stage's manifest (<stage dir>/manifest.json): the artifacts it wrote with their SHA-256, and
+// which of them hold rows for which results table. Its existence marks the stage done.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gsx::exec {
+
+struct Artifact {
+  std::string path;  // relative to the stage directory
+  std::string sha256;
+  std::uint64_t bytes = 0;
+};
+
+struct Manifest {
+  std::string stage_key;
+  std::string kind;
+  std::vector<Artifact> artifacts;
+  // Results table -> artifact holding its rows (tab-separated, header of column names).
+  std::map<std::string, std::string> tables;
+  // The worker's own account of the attempt that produced it, for the provenance table.
+  std::string host;
+  int threads = 1;
+  std::string command_line;
+  std::string started_at;
+  std::string finished_at;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
+  std::int64_t peak_memory_bytes = 0;
+};
+
+inline constexpr const char* kManifestFile = "manifest.json";
+
+void write_manifest(const std::filesystem::path& stage_dir, const Manifest& manifest);
+// std::nullopt when there is no manifest; throws std::runtime_error on a malformed one.
+std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir);
+// Artifacts missing or whose bytes no longer match their SHA-256; empty when all are intact.
+std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
+                                           const Manifest& manifest);
+
+}  // namespace gsx::exec

@@ -1,0 +1,101 @@
+#include "exec/plan_explanation.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "dag/plan_format.hpp"
+#include "exec/manifest.hpp"
+#include "store/results_store.hpp"
+#include "util/json_diff.hpp"
+
+namespace gsx::exec {
+namespace {
+
+std::string why_not_done(const dag::Stage& stage, const experiment::Experiment& experiment,
+                         store::ResultsStore* store, const std::string& physics_version,
+                         const std::unordered_map<std::string, store::StageRecord>& records) {
+  if (const auto it = records.find(stage.key); it != records.end()) {
+    const auto& r = it->second;
+    if (r.status == "failed")
+      return fmt::format("failed before ({} attempt(s)); retry", r.attempts);
+    if (r.attempts > 0) return "interrupted; resumes from its newest checkpoint";
+  }
+  if (store == nullptr) return "new";
+  for (const auto& placement : stage.placements) {
+    const auto previous = store->previous_stage(
+        experiment.name, experiment.hash, experiment.runs[placement.run].label, placement.role);
+    if (!previous || previous->key == stage.key) continue;
+    const auto differences =
+        util::json_differences(nlohmann::json::parse(previous->params_json), stage.params);
+    if (!differences.empty()) {
+      return fmt::format("invalidated by {}", fmt::join(differences, ", "));
+    }
+    if (previous->physics_version != physics_version) {
+      return fmt::format("invalidated by the engine's physics version: {} -> {}",
+                         previous->physics_version, physics_version);
+    }
+    if (previous->inputs != stage.inputs) return "invalidated: an input stage changed";
+  }
+  return "new";
+}
+
+}  // namespace
+
+std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
+                                           const experiment::Experiment& experiment,
+                                           const Workdir& workdir,
+                                           const std::string& physics_version) {
+  std::optional<store::ResultsStore> store;
+  std::unordered_map<std::string, store::StageRecord> records;
+  if (std::filesystem::exists(workdir.database())) {
+    store.emplace(store::ResultsStore::open_read_only(workdir.database()));
+    records = store->stage_records();
+  }
+  std::vector<StageExplanation> explanation;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const auto& stage = plan.stage(i);
+    const auto dir = workdir.stage(stage.key);
+    std::optional<Manifest> manifest;
+    try {
+      manifest = read_manifest(dir);
+    } catch (const std::exception&) {
+      explanation.push_back({i, "run", "its manifest is malformed"});
+      continue;
+    }
+    if (manifest) {
+      const auto damaged = damaged_artifacts(dir, *manifest);
+      if (!damaged.empty()) {
+        explanation.push_back({i, "run", "artifact " + damaged.front() + " is damaged"});
+        continue;
+      }
+      const auto it = records.find(stage.key);
+      if (it != records.end() && it->second.status == "done") {
+        explanation.push_back({i, "done", "artifacts verified"});
+      } else {
+        explanation.push_back({i, "ingest", "finished; results not yet in the store"});
+      }
+      continue;
+    }
+    explanation.push_back(
+        {i, "run",
+         why_not_done(stage, experiment, store ? &*store : nullptr, physics_version, records)});
+  }
+  return explanation;
+}
+
+std::string format_explanation(const dag::Plan& plan, const experiment::Experiment& experiment,
+                               const std::vector<StageExplanation>& explanation) {
+  std::size_t to_run = 0;
+  std::string text;
+  for (const auto& e : explanation) {
+    const auto& stage = plan.stage(e.stage);
+    if (e.action != "done") ++to_run;
+    text +=
+        fmt::format("{:<6} {}  {:<11} {}: {}\n", e.action, stage.key.substr(0, 12),
+                    dag::kind_name(stage.kind), dag::describe_stage(stage, experiment), e.reason);
+  }
+  return text + fmt::format("{} of {} stage(s) would run or be ingested; nothing was written\n",
+                            to_run, plan.size());
+}
+
+}  // namespace gsx::exec

@@ -1,0 +1,96 @@
+#include "exec/worker.hpp"
+
+#include <fcntl.h>
+#include <spdlog/spdlog.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <nlohmann/json.hpp>
+
+#include "exec/workdir.hpp"
+#include "util/atomic_file.hpp"
+
+namespace gsx::exec {
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void request_stop(int) {
+  g_stop_requested.store(true);
+}
+
+stages::StageSpec read_spec(const std::filesystem::path& stage_dir) {
+  return stages::StageSpec::from_json(
+      nlohmann::json::parse(util::read_text_file(stage_dir / stages::kStageSpecFile)));
+}
+
+double seconds(const timeval& t) {
+  return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+}
+
+}  // namespace
+
+int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRegistry& kinds,
+               const std::string& command_line) {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+
+  // One process per stage directory, even if two orchestrators were ever pointed at it.
+  const int lock_fd =
+      ::open((stage_dir / ".worker.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    spdlog::error("stage {} is being run by another process", stage_dir.string());
+    return kWorkerFailed;
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::string started_at = utc_now();
+  try {
+    const stages::StageSpec spec = read_spec(stage_dir);
+    const stages::StageFunction* kind = kinds.find(spec.kind);
+    if (kind == nullptr) throw std::runtime_error("no stage kind named " + spec.kind);
+    std::vector<stages::StageInput> inputs;
+    for (const auto& key : spec.inputs) {
+      const auto dir = stage_dir.parent_path() / key;
+      inputs.push_back({read_spec(dir), dir});
+    }
+    spdlog::info("stage {} ({}) starting with {} thread(s)", spec.key.substr(0, 12), spec.kind,
+                 spec.threads);
+    stages::StageContext context(stage_dir, spec, std::move(inputs), g_stop_requested);
+    (*kind)(context);
+
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    Manifest manifest;
+    manifest.stage_key = spec.key;
+    manifest.kind = spec.kind;
+    manifest.artifacts = context.artifacts();
+    manifest.tables = context.tables();
+    manifest.host = host_name();
+    manifest.threads = spec.threads;
+    manifest.command_line = command_line;
+    manifest.started_at = started_at;
+    manifest.finished_at = utc_now();
+    manifest.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    manifest.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    manifest.peak_memory_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
+    write_manifest(stage_dir, manifest);
+    spdlog::info("stage {} done in {:.1f} s", spec.key.substr(0, 12), manifest.wall_seconds);
+    return kWorkerDone;
+  } catch (const stages::StageInterrupted& e) {
+    spdlog::warn("{}", e.what());
+    return kWorkerInterrupted;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kWorkerFailed;
+  }
+}
+
+}  // namespace gsx::exec

@@ -1,0 +1,196 @@
+#include "experiment/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "experiment/physics_checks.hpp"
+#include "experiment/run_expansion.hpp"
+#include "experiment/schema_validator.hpp"
+#include "util/atomic_file.hpp"
+#include "util/did_you_mean.hpp"
+#include "util/embedded_text.hpp"
+#include "util/sha256.hpp"
+
+namespace gsx::experiment {
+namespace {
+
+using nlohmann::json;
+
+// Checks the dotted parameter names of a sweep or series variant and canonicalizes their values.
+json canonical_assignments(const SchemaValidator& schema, const json& assignments,
+                           const std::string& path, bool values_are_lists,
+                           Diagnostics& diagnostics) {
+  const json& configuration = schema.root()["$defs"]["configuration"];
+  const auto known = schema.leaf_paths(configuration);
+  json out = json::object();
+  for (const auto& [key, value] : assignments.items()) {
+    const std::string key_path = pointer_append(path, key);
+    const auto sub = schema.find_dotted(configuration, key);
+    if (!sub || sub->contains("properties")) {
+      std::string reason = "unknown parameter \"" + key + "\"";
+      if (auto guess = util::closest_match(key, known)) {
+        reason += fmt::format("; did you mean \"{}\"?", *guess);
+      } else {
+        reason += "; use a dotted path into base such as \"loading.confining_stress\"";
+      }
+      diagnostics.add(key_path, reason);
+      continue;
+    }
+    if (!values_are_lists) {
+      out[key] = schema.canonicalize(*sub, value, key_path, diagnostics);
+      continue;
+    }
+    json values = json::array();
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string item_path = pointer_append(key_path, std::to_string(i));
+      json canonical = schema.canonicalize(*sub, value[i], item_path, diagnostics);
+      if (!seen.insert(canonical.dump()).second) {
+        diagnostics.add(item_path, "repeats an earlier value of this sweep");
+      }
+      values.push_back(std::move(canonical));
+    }
+    out[key] = std::move(values);
+  }
+  return out;
+}
+
+void check_series_and_protocols(const SchemaValidator& schema, json& canonical,
+                                const json& document, Diagnostics& diagnostics) {
+  std::set<std::string> labels;
+  if (canonical.contains("series")) {
+    for (std::size_t k = 0; k < canonical["series"].size(); ++k) {
+      json& variant = canonical["series"][k];
+      const std::string path = "/series/" + std::to_string(k);
+      if (!variant.is_object() || !variant["label"].is_string()) continue;
+      if (!labels.insert(variant["label"].get<std::string>()).second) {
+        diagnostics.add(path + "/label", "repeats the label of an earlier variant");
+      }
+      if (!variant["set"].is_object()) continue;
+      variant["set"] = canonical_assignments(schema, document["series"][k]["set"], path + "/set",
+                                             false, diagnostics);
+      for (const auto& [key, value] : variant["set"].items()) {
+        if (canonical.contains("sweep") && canonical["sweep"].contains(key)) {
+          diagnostics.add(pointer_append(path + "/set", key),
+                          "is also swept in /sweep; set it in one place");
+        }
+      }
+    }
+  }
+  if (!canonical.contains("protocols")) return;
+  for (std::size_t p = 0; p < canonical["protocols"].size(); ++p) {
+    const json& protocol = canonical["protocols"][p];
+    const std::string path = "/protocols/" + std::to_string(p);
+    if (!protocol.is_object() || !protocol["protocol"].is_string()) continue;
+    const bool force = protocol.contains("normal_force");
+    const bool from = protocol.contains("force_from");
+    if (protocol["protocol"] == "constant_pressure" && (force || from)) {
+      diagnostics.add(path,
+                      "constant_pressure takes its load from loading.confining_stress; "
+                      "remove normal_force and force_from");
+    } else if (protocol["protocol"] == "constant_force" && force == from) {
+      diagnostics.add(path, "constant_force needs exactly one of normal_force and force_from");
+    } else if (from && !labels.count(protocol["force_from"].get<std::string>())) {
+      std::vector<std::string> names(labels.begin(), labels.end());
+      std::string reason = fmt::format("no series variant is labelled \"{}\"",
+                                       protocol["force_from"].get<std::string>());
+      if (auto guess = util::closest_match(protocol["force_from"].get<std::string>(), names)) {
+        reason += fmt::format("; did you mean \"{}\"?", *guess);
+      }
+      diagnostics.add(path + "/force_from", reason);
+    }
+  }
+}
+
+}  // namespace
+
+std::string base_pointer(const std::string& dotted) {
+  std::string pointer = "/base/" + dotted;
+  std::replace(pointer.begin() + 6, pointer.end(), '.', '/');
+  return pointer;
+}
+
+void set_dotted(json& config, const std::string& dotted, const json& value) {
+  json* node = &config;
+  std::size_t start = 0;
+  for (std::size_t dot = dotted.find('.'); dot != std::string::npos;
+       start = dot + 1, dot = dotted.find('.', start)) {
+    node = &(*node)[dotted.substr(start, dot - start)];
+  }
+  (*node)[dotted.substr(start)] = value;
+}
+
+const json& get_dotted(const json& config, const std::string& dotted) {
+  const json* node = &config;
+  std::size_t start = 0;
+  for (std::size_t dot = dotted.find('.'); dot != std::string::npos;
+       start = dot + 1, dot = dotted.find('.', start)) {
+    node = &node->at(dotted.substr(start, dot - start));
+  }
+  return node->at(dotted.substr(start));
+}
+
+Experiment parse_experiment(const std::string& text, const std::string& source) {
+  Diagnostics diagnostics;
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& e) {
+    diagnostics.add("/", fmt::format("not valid JSON: {}", e.what()));
+    throw InvalidExperiment(source, std::move(diagnostics));
+  }
+  const SchemaValidator& schema = experiment_schema();
+  json canonical = schema.canonicalize(schema.root(), document, "", diagnostics);
+  if (document.is_object() && document.contains("sweep") && canonical["sweep"].is_object()) {
+    canonical["sweep"] =
+        canonical_assignments(schema, document["sweep"], "/sweep", true, diagnostics);
+  }
+  if (canonical.is_object()) check_series_and_protocols(schema, canonical, document, diagnostics);
+  if (!diagnostics.empty()) throw InvalidExperiment(source, std::move(diagnostics));
+
+  Experiment experiment;
+  experiment.name = canonical["name"].get<std::string>();
+  experiment.source = source;
+  experiment.runs = expand_runs(canonical, diagnostics);
+  Diagnostics warnings;
+  std::set<std::string> reported;
+  Diagnostics run_errors;
+  for (const auto& run : experiment.runs) check_run_physics(run, run_errors, warnings);
+  for (const auto& problem : run_errors.items()) {
+    if (reported.insert(problem.path + problem.reason).second) {
+      diagnostics.add(problem.path, problem.reason);
+    }
+  }
+  std::set<std::string> labels;
+  for (const auto& run : experiment.runs) {
+    if (!labels.insert(run.label).second) diagnostics.add("/", "two runs share label " + run.label);
+  }
+  if (!diagnostics.empty()) throw InvalidExperiment(source, std::move(diagnostics));
+  experiment.warnings = warnings.items();
+  experiment.shear_threads = canonical["execution"]["shear_threads"].get<int>();
+  experiment.analyze_threads = canonical["execution"]["analyze_threads"].get<int>();
+  experiment.hash = util::sha256_hex(canonical.dump());
+  experiment.canonical = std::move(canonical);
+  return experiment;
+}
+
+Experiment load_experiment_file(const std::filesystem::path& path) {
+  std::string text;
+  try {
+    text = util::read_text_file(path);
+  } catch (const std::exception&) {
+    Diagnostics diagnostics;
+    diagnostics.add("/", "cannot read the file");
+    throw InvalidExperiment(path.string(), std::move(diagnostics));
+  }
+  return parse_experiment(text, path.string());
+}
+
+Experiment load_quickstart_experiment() {
+  return parse_experiment(std::string(embedded::quickstart_experiment_json()),
+                          "<embedded quickstart>");
+}
+
+}  // namespace gsx::experiment

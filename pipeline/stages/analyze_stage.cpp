@@ -1,0 +1,94 @@
+// analyze: the contact network of every snapshot of one shear segment (gsx::network): per
+// snapshot b-bar, b_max, quantiles, z-bar, rattlers, components, mean path, PE and the cCDF of b;
+// per particle b, z and PE in particles/<snapshot>.tsv. Betweenness is the normalised one of
+// networkx (unordered pairs, divided by (N-1)(N-2)/2).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <gsx/network/measures.hpp>
+#include <nlohmann/json.hpp>
+
+#include "stages/engine_stages.hpp"
+#include "stages/snapshot_file.hpp"
+#include "util/atomic_file.hpp"
+#include "util/sha256.hpp"
+#include "util/tsv.hpp"
+
+namespace gsx::stages {
+namespace {
+
+using nlohmann::json;
+using util::tsv_number;
+
+std::string ccdf_json(const std::vector<double>& fractions) {
+  const auto grid = network::ccdf_grid();
+  json points = json::array();
+  for (std::size_t k = 0; k < grid.size() && k < fractions.size(); ++k) {
+    points.push_back({grid[k], fractions[k]});
+  }
+  return points.dump();
+}
+
+std::string particle_rows(const SnapshotData& snapshot, const network::SnapshotAnalysis& analysis,
+                          std::span<const network::ParticleId> particle_of_node) {
+  std::string text = util::tsv_line({"particle", "x", "y", "z", "radius", "b", "z_contacts", "pe"});
+  const auto& m = analysis.particles;
+  for (std::size_t node = 0; node < m.b.size(); ++node) {
+    const auto p = particle_of_node[node];
+    text +=
+        util::tsv_line({std::to_string(p), tsv_number(snapshot.position[p][0]),
+                        tsv_number(snapshot.position[p][1]), tsv_number(snapshot.position[p][2]),
+                        tsv_number(snapshot.radius[p]), tsv_number(m.b[node]),
+                        std::to_string(m.z[node]), m.pe.empty() ? "" : tsv_number(m.pe[node])});
+  }
+  return text;
+}
+
+}  // namespace
+
+void run_analyze_stage(StageContext& context) {
+  const auto& shear = context.inputs().at(0);
+  const json segment = json::parse(util::read_text_file(shear.directory / "segment.json"));
+  const auto& names = segment["snapshots"];
+  const std::size_t first = segment["first_snapshot"].get<std::size_t>();
+  std::string measures = util::tsv_line(
+      {"snapshot", "step", "time", "shear_displacement", "nodes", "contacts", "b_mean", "b_max",
+       "b_p50", "b_p90", "b_p99", "z_mean", "rattler_fraction", "components", "largest_component",
+       "mean_path_length", "pe_total", "b_ccdf_json"});
+  std::string particle_index = util::tsv_line({"snapshot", "path", "sha256", "particles"});
+  const double shear_start = segment["shear_start_time"].get<double>();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (context.stop_requested()) throw StageInterrupted();
+    const SnapshotData snapshot = read_snapshot(shear.directory / names[k].get<std::string>());
+    const auto graph = network::ContactGraph::from_snapshot(snapshot.network);
+    const auto betweenness = network::exact_betweenness(graph, {.threads = context.threads()});
+    const auto analysis = network::summarize(snapshot.network, graph, betweenness);
+    const auto& s = analysis.summary;
+    // kBQuantileLevels = {0.1, 0.5, 0.9, 0.99, 0.999}
+    measures += util::tsv_line(
+        {std::to_string(first + k), std::to_string(snapshot.step),
+         tsv_number(snapshot.time - shear_start), tsv_number(snapshot.shear_displacement),
+         std::to_string(s.nodes), std::to_string(s.contacts), tsv_number(s.b_mean),
+         tsv_number(s.b_max), tsv_number(s.b_quantiles[1]), tsv_number(s.b_quantiles[2]),
+         tsv_number(s.b_quantiles[3]), tsv_number(s.z_mean),
+         tsv_number(s.rattler_fraction_z_below_2), std::to_string(s.components),
+         std::to_string(s.largest_component), tsv_number(s.mean_path_length),
+         s.has_pe ? tsv_number(s.pe_total) : "", ccdf_json(s.b_ccdf)});
+    const std::string name = fmt::format("particles/snapshot_{:06}.tsv", first + k);
+    const std::string rows = particle_rows(snapshot, analysis, graph.particle_of_node());
+    std::filesystem::create_directories(context.directory() / "particles");
+    context.write_artifact(name, rows);
+    particle_index += util::tsv_line(
+        {std::to_string(first + k), name, util::sha256_hex(rows), std::to_string(s.nodes)});
+    context.report_progress(static_cast<double>(k + 1) / static_cast<double>(names.size()),
+                            fmt::format("snapshot {}", first + k));
+    spdlog::info("snapshot {}: b_mean {:.4g}, z_mean {:.3f}, {} contacts", first + k, s.b_mean,
+                 s.z_mean, s.contacts);
+  }
+  context.write_artifact("network.tsv", measures);
+  context.add_table("network_measures", "network.tsv");
+  context.write_artifact("particle_snapshots.tsv", particle_index);
+  context.add_table("particle_snapshots", "particle_snapshots.tsv");
+}
+
+}  // namespace gsx::stages

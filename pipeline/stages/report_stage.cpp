@@ -1,0 +1,58 @@
+// report: the SVG figures of every run of the experiment, from the events stages' inputs (the
+// shear segments' time series and the analyze stages' network measures).
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include "report/run_figures.hpp"
+#include "stages/engine_stages.hpp"
+#include "util/atomic_file.hpp"
+#include "util/tsv.hpp"
+
+namespace gsx::stages {
+namespace {
+
+void append(std::vector<double>& to, const std::vector<double>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
+report::RunSeries load_run(const StageInput& events, const std::string& label) {
+  report::RunSeries run;
+  run.label = label;
+  for (const auto& key : events.spec.inputs) {
+    const auto dir = events.directory.parent_path() / key;
+    const auto spec =
+        StageSpec::from_json(nlohmann::json::parse(util::read_text_file(dir / kStageSpecFile)));
+    if (spec.kind == "shear") {
+      const auto t = util::read_tsv(dir / "time_series.tsv");
+      append(run.time, t.numbers("time"));
+      append(run.mu, t.numbers("mu"));
+      append(run.thickness, t.numbers("thickness"));
+      append(run.porosity, t.numbers("porosity"));
+      append(run.z_mean, t.numbers("z_mean"));
+    } else if (spec.kind == "analyze") {
+      const auto t = util::read_tsv(dir / "network.tsv");
+      append(run.snapshot_time, t.numbers("time"));
+      append(run.b_mean, t.numbers("b_mean"));
+      append(run.snapshot_z_mean, t.numbers("z_mean"));
+    }
+  }
+  return run;
+}
+
+}  // namespace
+
+void run_report_stage(StageContext& context) {
+  const auto& labels = context.params()["runs"];
+  std::vector<report::RunSeries> runs;
+  for (std::size_t i = 0; i < context.inputs().size(); ++i) {
+    runs.push_back(load_run(context.inputs()[i], labels.at(i).get<std::string>()));
+  }
+  const auto figures =
+      report::experiment_figures(context.params()["experiment"].get<std::string>(), runs);
+  for (const auto& figure : figures) context.write_artifact(figure.file_name, figure.svg);
+  spdlog::info("{} figure(s) for {} run(s)", figures.size(), runs.size());
+  context.report_progress(1.0, "report");
+}
+
+}  // namespace gsx::stages

@@ -1,0 +1,109 @@
+// The DAG: shared stages, segment chains, analysis per segment, what a parameter change reaches.
+#include "dag/plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "dag/plan_format.hpp"
+#include "test_experiments.hpp"
+
+namespace gsx::dag {
+namespace {
+
+using nlohmann::json;
+
+experiment::Experiment sweep_experiment() {
+  json d = testing::small_experiment();
+  d["sweep"] = {{"loading.confining_stress", {"1 MPa", "10 MPa", "100 MPa"}}};
+  return experiment::parse_experiment(d.dump(), "t.json");
+}
+
+std::size_t count_kind(const Plan& plan, StageKind kind) {
+  std::size_t n = 0;
+  for (const auto& s : plan.stages()) n += s.kind == kind;
+  return n;
+}
+
+TEST(Plan, OnePackingServesTheWholeConfinementSweep) {
+  const Plan plan = build_plan(sweep_experiment(), "v1");
+  // 1 pack + 3 x (consolidate + 3 shear + 3 analyze + events) + 1 report
+  EXPECT_EQ(plan.size(), 1u + 3u * 8u + 1u);
+  EXPECT_EQ(count_kind(plan, StageKind::pack), 1u);
+  EXPECT_EQ(plan.stage(0).placements.size(), 3u);
+  EXPECT_EQ(count_kind(plan, StageKind::shear), 9u);
+  EXPECT_EQ(count_kind(plan, StageKind::report), 1u);
+}
+
+TEST(Plan, StagesComeAfterTheirInputs) {
+  const Plan plan = build_plan(sweep_experiment(), "v1");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    for (std::size_t input : plan.input_indices(i)) EXPECT_LT(input, i);
+  }
+}
+
+TEST(Plan, AnalysisOfASegmentNeedsOnlyThatSegment) {
+  const Plan plan = build_plan(sweep_experiment(), "v1");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const auto& s = plan.stage(i);
+    if (s.kind != StageKind::analyze) continue;
+    ASSERT_EQ(s.inputs.size(), 1u);
+    EXPECT_EQ(plan.stage(*plan.find(s.inputs[0])).kind, StageKind::shear);
+  }
+}
+
+TEST(Plan, ChangingShearVelocityKeepsPackAndConsolidation) {
+  json d = testing::small_experiment();
+  const Plan before = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");
+  d["base"]["shear"]["velocity"] = "3 mm/s";
+  const Plan after = build_plan(experiment::parse_experiment(d.dump(), "b"), "v1");
+  std::set<std::string> old_keys;
+  for (const auto& s : before.stages()) old_keys.insert(s.key);
+  for (const auto& s : after.stages()) {
+    const bool kept = old_keys.count(s.key) > 0;
+    EXPECT_EQ(kept, s.kind == StageKind::pack || s.kind == StageKind::consolidate)
+        << kind_name(s.kind);
+  }
+}
+
+TEST(Plan, ExtendingTheShearReusesFinishedSegments) {
+  json d = testing::small_experiment();
+  const Plan before = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");
+  d["base"]["shear"]["displacement"] = "0.05 mm";
+  const Plan after = build_plan(experiment::parse_experiment(d.dump(), "b"), "v1");
+  std::size_t shared = 0;
+  for (const auto& s : after.stages()) shared += before.find(s.key).has_value();
+  // pack, consolidate, 3 shear and 3 analyze stages are the same; events and report are new.
+  EXPECT_EQ(shared, 8u);
+  EXPECT_EQ(count_kind(after, StageKind::shear), 5u);
+}
+
+TEST(Plan, PhysicsVersionEntersEveryKey) {
+  const auto e = sweep_experiment();
+  const Plan a = build_plan(e, "v1");
+  const Plan b = build_plan(e, "v2");
+  for (const auto& s : b.stages()) EXPECT_FALSE(a.find(s.key).has_value());
+}
+
+TEST(Plan, FormatsAsTextAndDot) {
+  const auto e = sweep_experiment();
+  const Plan plan = build_plan(e, "v1");
+  const std::string dot = format_plan_dot(plan, e);
+  EXPECT_EQ(dot.rfind("digraph \"small\" {", 0), 0u);
+  EXPECT_NE(dot.find("->"), std::string::npos);
+  const std::string text = format_plan_text(plan, e);
+  EXPECT_NE(text.find("experiment small: 3 run(s), 26 stage(s)"), std::string::npos);
+  EXPECT_NE(text.find("pack of loading.confining_stress=1e+06 (+2 more runs)"), std::string::npos);
+}
+
+TEST(Plan, SegmentCountRoundsUpWithoutRoundingNoise) {
+  EXPECT_EQ(shear_segment_count(
+                json{{"shear", {{"displacement", 0.1e-3}, {"segment_displacement", 0.02e-3}}}}),
+            5u);
+  EXPECT_EQ(shear_segment_count(
+                json{{"shear", {{"displacement", 0.11e-3}, {"segment_displacement", 0.02e-3}}}}),
+            6u);
+}
+
+}  // namespace
+}  // namespace gsx::dag

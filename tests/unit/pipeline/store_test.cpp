@@ -1,0 +1,123 @@
+// The results store: migrations, recording a plan, ingesting a stage in one transaction.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "dag/plan.hpp"
+#include "store/results_store.hpp"
+#include "store/schema_migrations.hpp"
+#include "test_experiments.hpp"
+#include "util/sha256.hpp"
+
+namespace gsx::store {
+namespace {
+
+namespace fs = std::filesystem;
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("gsx_store_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::int64_t count(Database& db, const std::string& sql) {
+    auto s = db.prepare(sql);
+    s.step();
+    return s.column_int(0);
+  }
+  fs::path dir_;
+};
+
+TEST_F(StoreTest, MigratesToTheCompiledVersionInWalMode) {
+  auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  EXPECT_EQ(store.database().user_version(), current_schema_version());
+  auto mode = store.database().prepare("PRAGMA journal_mode");
+  mode.step();
+  EXPECT_EQ(mode.column_text(0), "wal");
+  // Opening again applies nothing twice.
+  auto again = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  EXPECT_EQ(again.database().user_version(), current_schema_version());
+}
+
+TEST_F(StoreTest, RefusesADatabaseFromANewerGsx) {
+  {
+    auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+    store.database().execute("PRAGMA user_version = 99");
+  }
+  EXPECT_THROW(ResultsStore::open_for_writing(dir_ / "gsx.sqlite"), SqliteError);
+}
+
+TEST_F(StoreTest, RecordsRunsWithTheirFilterColumnsAndSharedStages) {
+  nlohmann::json d = testing::small_experiment();
+  d["sweep"] = {{"loading.confining_stress", {"1 MPa", "10 MPa"}}};
+  const auto e = experiment::parse_experiment(d.dump(), "t.json");
+  const auto plan = dag::build_plan(e, "v1");
+  auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  const auto id = store.record_experiment(e, "2026-01-01T00:00:00.000Z");
+  const auto runs = store.record_runs(id, e);
+  store.record_plan(plan, runs, "v1", "stages");
+  store.record_plan(plan, runs, "v1", "stages");  // idempotent
+  auto& db = store.database();
+  EXPECT_EQ(count(db,
+                  "SELECT count(*) FROM runs WHERE confining_stress = 1e7 AND "
+                  "protocol = 'constant_pressure' AND n_particles = 300"),
+            1);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM stages"), static_cast<std::int64_t>(plan.size()));
+  EXPECT_EQ(count(db, "SELECT count(DISTINCT stage_key) FROM run_stages WHERE role = 'pack'"), 1);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM stages WHERE status = 'pending'"),
+            static_cast<std::int64_t>(plan.size()));
+}
+
+TEST_F(StoreTest, IngestReplacesAStagesRowsInOneTransaction) {
+  const auto e = experiment::parse_experiment(testing::small_experiment().dump(), "t.json");
+  const auto plan = dag::build_plan(e, "v1");
+  auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  store.record_plan(plan, store.record_runs(store.record_experiment(e, "t0"), e), "v1", "stages");
+  const auto& shear = *std::find_if(plan.stages().begin(), plan.stages().end(),
+                                    [](const auto& s) { return s.kind == dag::StageKind::shear; });
+  const std::string rows =
+      "step\ttime\tshear_displacement\tmu\tnormal_stress\tshear_stress\tthickness\tporosity\t"
+      "z_mean\tkinetic_energy\tinertial_number\n"
+      "1\t1e-06\t6e-09\t0.41\t500000\t205000\t0.0005\t0.4\t4.5\t1e-12\t1e-05\n"
+      "2\t2e-06\t1.2e-08\t0.1234567890123456789\t500000\t205000\t0.0005\t0.4\t4.5\t1e-12\t1e-05\n";
+  { std::ofstream(dir_ / "ts.tsv") << rows; }
+  exec::Manifest m;
+  m.stage_key = shear.key;
+  m.kind = "shear";
+  m.artifacts = {{"ts.tsv", util::sha256_hex(rows), rows.size()}};
+  m.tables = {{"time_series", "ts.tsv"}};
+  WorkerAccount account{"host", 1, "gsx worker", "t0", "t1", 1.0, 0.5, 1024, 0, std::nullopt};
+  EXPECT_EQ(store.ingest(dir_, m, account, e, 1), 2u);
+  EXPECT_EQ(store.ingest(dir_, m, account, e, 1), 2u);  // again: replaced, not duplicated
+  auto& db = store.database();
+  EXPECT_EQ(count(db, "SELECT count(*) FROM time_series"), 2);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM run_time_series"), 2);
+  auto mu = db.prepare("SELECT mu FROM time_series WHERE step = 2");
+  mu.step();
+  EXPECT_EQ(mu.column_double(0), 0.1234567890123456789);
+  EXPECT_EQ(count(db,
+                  "SELECT count(*) FROM provenance WHERE git_commit <> '' AND "
+                  "sqlite_version <> '' AND eigen_version <> ''"),
+            1);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 1);
+
+  // A malformed row makes the whole stage roll back: nothing of it lands.
+  { std::ofstream(dir_ / "ts.tsv") << rows << "3\t1\n"; }
+  EXPECT_THROW(store.ingest(dir_, m, account, e, 1), SqliteError);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM time_series"), 2);
+}
+
+TEST_F(StoreTest, RejectsUnknownColumns) {
+  auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  { std::ofstream(dir_ / "bad.tsv") << "step\tbogus\n1\t2\n"; }
+  EXPECT_THROW(ingest_table_rows(store.database(), "time_series", "k", dir_ / "bad.tsv"),
+               SqliteError);
+  EXPECT_THROW(ingest_table_rows(store.database(), "runs", "k", dir_ / "bad.tsv"), SqliteError);
+}
+
+}  // namespace
+}  // namespace gsx::store
