@@ -39,6 +39,7 @@ void add_validate_command(CLI::App& app, int& exit_code);
 void add_dag_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
 void add_worker_command(CLI::App& app, int& exit_code);
+void add_simulate_command(CLI::App& app, int& exit_code);
 void add_network_command(CLI::App& app, int& exit_code);
 
 }  // namespace gsx::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   gsx::cli::add_dag_command(app, exit_code);
   gsx::cli::add_report_command(app, exit_code);
   gsx::cli::add_worker_command(app, exit_code);
+  gsx::cli::add_simulate_command(app, exit_code);
   gsx::cli::add_network_command(app, exit_code);
   gsx::cli::remember_command_line(argc, argv);
   try {

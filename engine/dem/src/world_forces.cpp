@@ -20,26 +20,41 @@ inline double contact_mass(double mi, double mj, bool i_free, bool j_free) {
 }  // namespace
 
 void World::compute_forces(bool update_history) {
-  const Particles& p = particles_;
-  const Box& box = params_.box;
+  // Raw pointers, hoisted: the byte stores to the touching flags could otherwise alias the
+  // vectors' own pointers and force reloads in the inner loops.
+  const Box box = params_.box;
   const double dt = params_.timestep;
+  const Vec3 gravity = params_.gravity;
   const int nm = materials_.size();
-  const std::int32_t* first = neighbors_.first().data();
-  const std::int32_t* second = neighbors_.second().data();
+  const std::int32_t* const first = neighbors_.first().data();
+  const std::int32_t* const second = neighbors_.second().data();
   const long long pairs = static_cast<long long>(neighbors_.pair_count());
-  const bool parallel = p.size() >= 512;
+  const Vec3* const position = particles_.position.data();
+  const Vec3* const velocity = particles_.velocity.data();
+  const Vec3* const spin = particles_.angular_velocity.data();
+  const double* const radius = particles_.radius.data();
+  const double* const mass = particles_.mass.data();
+  const std::int32_t* const material = particles_.material.data();
+  const std::int32_t* const body = particles_.body.data();
+  const HertzHistoryParams* const params = pair_params_.data();
+  const HertzHistoryParams* const wall_params = wall_params_.data();
+  Vec3* const xi = pair_xi_.data();
+  std::uint8_t* const touching = pair_touching_.data();
+  PairResult* const result = pair_result_.data();
+  ContactScalars* const scalars = pair_scalars_.data();
+  const bool parallel = particles_.size() >= 512;
 
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel)
   for (long long q = 0; q < pairs; ++q) {
     const std::int32_t i = first[q];
     const std::int32_t j = second[q];
-    const Vec3 d = box.minimum_image(p.position[i] - p.position[j]);
-    const double rsum = p.radius[i] + p.radius[j];
+    const Vec3 d = box.minimum_image(position[i] - position[j]);
+    const double rsum = radius[i] + radius[j];
     const double dist2 = d.squaredNorm();
     if (dist2 >= rsum * rsum) {
-      if (pair_touching_[q]) {
-        pair_touching_[q] = 0;
-        pair_xi_[q].setZero();
+      if (touching[q]) {
+        touching[q] = 0;
+        xi[q].setZero();
       }
       continue;
     }
@@ -47,79 +62,83 @@ void World::compute_forces(bool update_history) {
     ContactKinematics c;
     c.normal = d * (1.0 / dist);
     c.overlap = rsum - dist;
-    const double ai = p.radius[i] - 0.5 * c.overlap;
-    const double aj = p.radius[j] - 0.5 * c.overlap;
-    c.velocity = p.velocity[i] - p.velocity[j];
-    c.spin_velocity = c.normal.cross(ai * p.angular_velocity[i] + aj * p.angular_velocity[j]);
-    c.radius = equivalent_radius(p.radius[i], p.radius[j]);
-    c.mass = contact_mass(p.mass[i], p.mass[j], p.body[i] < 0, p.body[j] < 0);
-    const HertzHistoryParams& params = pair_params_[p.material[i] * nm + p.material[j]];
-    const ContactForce f = evaluate_hertz_history(params, c, dt, update_history, pair_xi_[q]);
-    pair_touching_[q] = 1;
+    const double ai = radius[i] - 0.5 * c.overlap;
+    const double aj = radius[j] - 0.5 * c.overlap;
+    c.velocity = velocity[i] - velocity[j];
+    c.spin_velocity = c.normal.cross(ai * spin[i] + aj * spin[j]);
+    c.radius = equivalent_radius(radius[i], radius[j]);
+    c.mass = contact_mass(mass[i], mass[j], body[i] < 0, body[j] < 0);
+    const ContactForce f = evaluate_hertz_history(params[material[i] * nm + material[j]], c, dt,
+                                                  update_history, xi[q]);
+    touching[q] = 1;
     const Vec3 arm = c.normal.cross(f.tangential);
-    pair_result_[q] = {f.force, -ai * arm, -aj * arm};
-    pair_scalars_[q] = {c.overlap, f.normal, f.tangential.squaredNorm()};
+    result[q] = {f.force, -ai * arm, -aj * arm};
+    scalars[q] = {c.overlap, f.normal, f.tangential.squaredNorm()};
   }
 
-  const std::int32_t* inc_begin = neighbors_.incidence_begin().data();
-  const std::int32_t* inc = neighbors_.incidence().data();
-  const long long n = static_cast<long long>(p.size());
+  const std::int32_t* const inc_begin = neighbors_.incidence_begin().data();
+  const std::int32_t* const inc = neighbors_.incidence().data();
+  const long long n = static_cast<long long>(particles_.size());
   const std::size_t nw = walls_.size();
-  Particles& out = particles_;
+  const Wall* const walls = walls_.data();
+  Vec3* const wall_xi = wall_xi_.data();
+  std::uint8_t* const wall_touching = wall_touching_.data();
+  ContactScalars* const wall_scalars = wall_scalars_.data();
+  Vec3* const wall_force = wall_force_.data();
+  Vec3* const force_out = particles_.force.data();
+  Vec3* const torque_out = particles_.torque.data();
+  Vec3* const from_free_out = force_from_free_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel)
   for (long long i = 0; i < n; ++i) {
     Vec3 force = Vec3::Zero();
     Vec3 torque = Vec3::Zero();
     Vec3 from_free = Vec3::Zero();
-    const bool member = p.body[i] >= 0;
+    const bool member = body[i] >= 0;
     for (std::int32_t s = inc_begin[i]; s < inc_begin[i + 1]; ++s) {
       const std::int32_t q = inc[s];
-      if (!pair_touching_[q]) continue;
-      const PairResult& r = pair_result_[q];
-      std::int32_t partner;
+      if (!touching[q]) continue;
+      const PairResult& r = result[q];
       if (first[q] == i) {
         force += r.force;
         torque += r.torque_i;
-        partner = second[q];
-        if (member && p.body[partner] < 0) from_free += r.force;
+        if (member && body[second[q]] < 0) from_free += r.force;
       } else {
         force -= r.force;
         torque += r.torque_j;
-        partner = first[q];
-        if (member && p.body[partner] < 0) from_free -= r.force;
+        if (member && body[first[q]] < 0) from_free -= r.force;
       }
     }
     for (std::size_t k = 0; k < nw; ++k) {
       const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
-      const Wall& w = walls_[k];
-      const double gap = (p.position[i] - w.point).dot(w.normal);
-      if (gap >= p.radius[i]) {
-        if (wall_touching_[slot]) {
-          wall_touching_[slot] = 0;
-          wall_xi_[slot].setZero();
+      const Wall& w = walls[k];
+      const double gap = (position[i] - w.point).dot(w.normal);
+      if (gap >= radius[i]) {
+        if (wall_touching[slot]) {
+          wall_touching[slot] = 0;
+          wall_xi[slot].setZero();
         }
         continue;
       }
       ContactKinematics c;
       c.normal = w.normal;
-      c.overlap = p.radius[i] - gap;
-      const double ai = p.radius[i] - 0.5 * c.overlap;
-      c.velocity = p.velocity[i];
-      c.spin_velocity = c.normal.cross(ai * p.angular_velocity[i]);
-      c.radius = p.radius[i];
-      c.mass = p.mass[i];
-      const HertzHistoryParams& params = wall_params_[k * nm + p.material[i]];
-      const ContactForce f = evaluate_hertz_history(params, c, dt, update_history, wall_xi_[slot]);
-      wall_touching_[slot] = 1;
-      wall_scalars_[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
-      wall_force_[slot] = f.force;
+      c.overlap = radius[i] - gap;
+      const double ai = radius[i] - 0.5 * c.overlap;
+      c.velocity = velocity[i];
+      c.spin_velocity = c.normal.cross(ai * spin[i]);
+      c.radius = radius[i];
+      c.mass = mass[i];
+      const ContactForce f = evaluate_hertz_history(wall_params[k * nm + material[i]], c, dt,
+                                                    update_history, wall_xi[slot]);
+      wall_touching[slot] = 1;
+      wall_scalars[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
+      wall_force[slot] = f.force;
       force += f.force;
       torque -= ai * c.normal.cross(f.tangential);
     }
-    if (!member) force += p.mass[i] * params_.gravity;
-    out.force[i] = force;
-    out.torque[i] = torque;
-    if (member) force_from_free_[i] = from_free;
+    if (!member) force += mass[i] * gravity;
+    force_out[i] = force;
+    torque_out[i] = torque;
+    if (member) from_free_out[i] = from_free;
   }
   sum_body_forces();
 }
