@@ -28,7 +28,7 @@ BatchedBrandes::BatchedBrandes(const TraversalGraph& graph)
   for (auto& c : coef_) c = LaneDoubles{};
 }
 
-BatchedBrandes::LaneMask BatchedBrandes::bits(LaneInts mask) {
+BatchedBrandes::LaneMask BatchedBrandes::bits(const LaneInts& mask) {
   LaneMask m = 0;
   for (int l = 0; l < kLanes; ++l) m |= LaneMask{mask[l] != 0} << l;
   return m;

@@ -31,7 +31,8 @@ class BatchedBrandes {
   typedef std::int64_t LaneInts __attribute__((vector_size(8 * kLanes)));
   typedef double LaneDoubles __attribute__((vector_size(8 * kLanes)));
   using LaneMask = std::uint32_t;
-  static LaneMask bits(LaneInts mask);
+  // By reference: a 64-byte vector passed by value has a different ABI with and without AVX-512.
+  static LaneMask bits(const LaneInts& mask);
 
   void start(std::span<const std::uint32_t> sources);
   // Forward sweeps: both fill dist_, sigma_ and the level lists. Push adds path counts in the

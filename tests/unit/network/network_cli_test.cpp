@@ -11,11 +11,6 @@
 
 #include "cli/commands.hpp"
 
-namespace gsx::cli {
-// Declared in cli/commands.hpp with the other subcommands.
-void add_network_command(CLI::App& app, int& exit_code);
-}  // namespace gsx::cli
-
 namespace {
 
 namespace fs = std::filesystem;

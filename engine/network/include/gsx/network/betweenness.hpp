@@ -19,7 +19,7 @@ struct BetweennessOptions {
 };
 
 struct Betweenness {
-  std::vector<double> b;  // per node, normalised as above
+  std::vector<double> b{};  // per node, normalised as above
   // Sum of shortest-path lengths (hops) over ordered pairs of distinct, mutually reachable
   // nodes, and the number of such pairs: their ratio is the mean shortest-path length.
   std::uint64_t path_length_sum = 0;

@@ -34,8 +34,8 @@ struct EventResponse {
 };
 
 struct RunResponse {
-  std::vector<EventResponse> events;  // one per slip event (same order)
-  double spike_fraction = 0.0;        // events with spike == true / events
+  std::vector<EventResponse> events{};  // one per slip event (same order)
+  double spike_fraction = 0.0;          // events with spike == true / events
 };
 
 // x sampled at times tx (strictly increasing, same length as x; std::invalid_argument
@@ -46,7 +46,7 @@ RunResponse event_response(std::span<const SlipEvent> events, std::span<const do
                            std::span<const double> x, const ResponseOptions& options);
 
 struct CrossCorrelation {
-  std::vector<double> r;  // Pearson correlation at lags -max_lag..max_lag (index lag + max_lag)
+  std::vector<double> r{};  // Pearson correlation at lags -max_lag..max_lag (index lag + max_lag)
   int max_lag = 0;
   int best_lag = 0;  // lag of the largest r; positive: x lags behind -dmu/dt
   double best_r = 0.0;

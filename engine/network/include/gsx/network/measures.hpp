@@ -14,9 +14,9 @@ namespace gsx::network {
 // Per node (gouge particle), indexed like ContactGraph nodes; particle ids via
 // ContactGraph::particle_of_node().
 struct ParticleMeasures {
-  std::vector<double> b;         // betweenness, normalised (betweenness.hpp)
-  std::vector<std::uint32_t> z;  // coordination: contacts with other gouge particles
-  std::vector<double> pe;        // potential energy (J); empty when the snapshot has no forces
+  std::vector<double> b{};         // betweenness, normalised (betweenness.hpp)
+  std::vector<std::uint32_t> z{};  // coordination: contacts with other gouge particles
+  std::vector<double> pe{};        // potential energy (J); empty when the snapshot has no forces
 };
 
 // Thresholds of the complementary CDF of b (fig. 7b): 10^(-8 + k/10), k = 0..80, i.e. 1e-8..1.
@@ -40,8 +40,8 @@ struct SnapshotSummary {
   // Mean hops over ordered pairs of distinct mutually reachable nodes; 0 without such pairs.
   double mean_path_length = 0.0;
   bool has_pe = false;
-  double pe_total = 0.0;       // sum of pe over the gouge particles (J)
-  std::vector<double> b_ccdf;  // at ccdf_grid()
+  double pe_total = 0.0;         // sum of pe over the gouge particles (J)
+  std::vector<double> b_ccdf{};  // at ccdf_grid()
 };
 
 struct SnapshotAnalysis {

@@ -29,11 +29,11 @@ struct Snapshot {
   std::size_t particle_count = 0;
   // Empty: every particle is a gouge particle (a node). Otherwise one flag per particle; a
   // non-zero flag marks a plate grain, which is not a node of the contact graph.
-  std::vector<std::uint8_t> is_plate;
+  std::vector<std::uint8_t> is_plate{};
   // Each contact once; a pair listed twice counts once in the graph.
-  std::vector<Contact> contacts;
+  std::vector<Contact> contacts{};
   // Empty, or one entry per contact (same order) when forces are known; used for PE only.
-  std::vector<ContactForce> forces;
+  std::vector<ContactForce> forces{};
 
   bool has_forces() const { return !forces.empty(); }
   bool is_node(ParticleId p) const { return is_plate.empty() || is_plate[p] == 0; }
