@@ -40,7 +40,10 @@ void World::compute_forces(bool update_history) {
   const HertzHistoryParams* const wall_params = wall_params_.data();
   Vec3* const xi = pair_xi_.data();
   std::uint8_t* const touching = pair_touching_.data();
-  PairResult* const result = pair_result_.data();
+  const std::int32_t* const slot_first = neighbors_.slot_of_first().data();
+  const std::int32_t* const slot_second = neighbors_.slot_of_second().data();
+  Vec3* const slot_force = slot_force_.data();
+  Vec3* const slot_torque = slot_torque_.data();
   ContactScalars* const scalars = pair_scalars_.data();
   const bool parallel = particles_.size() >= 512;
 
@@ -55,6 +58,10 @@ void World::compute_forces(bool update_history) {
       if (touching[q]) {
         touching[q] = 0;
         xi[q].setZero();
+        slot_force[slot_first[q]].setZero();
+        slot_torque[slot_first[q]].setZero();
+        slot_force[slot_second[q]].setZero();
+        slot_torque[slot_second[q]].setZero();
       }
       continue;
     }
@@ -72,12 +79,15 @@ void World::compute_forces(bool update_history) {
                                                   update_history, xi[q]);
     touching[q] = 1;
     const Vec3 arm = c.normal.cross(f.tangential);
-    result[q] = {f.force, -ai * arm, -aj * arm};
+    slot_force[slot_first[q]] = f.force;
+    slot_torque[slot_first[q]] = -ai * arm;
+    slot_force[slot_second[q]] = -f.force;
+    slot_torque[slot_second[q]] = -aj * arm;
     scalars[q] = {c.overlap, f.normal, f.tangential.squaredNorm()};
   }
 
   const std::int32_t* const inc_begin = neighbors_.incidence_begin().data();
-  const std::int32_t* const inc = neighbors_.incidence().data();
+  const std::int32_t* const partner = neighbors_.incidence_partner().data();
   const long long n = static_cast<long long>(particles_.size());
   const std::size_t nw = walls_.size();
   const Wall* const walls = walls_.data();
@@ -94,18 +104,15 @@ void World::compute_forces(bool update_history) {
     Vec3 torque = Vec3::Zero();
     Vec3 from_free = Vec3::Zero();
     const bool member = body[i] >= 0;
+    // Contiguous slots in ascending partner id; slots of pairs out of contact hold +0, which
+    // leaves the sums' bits unchanged (they start at +0 and never become -0).
     for (std::int32_t s = inc_begin[i]; s < inc_begin[i + 1]; ++s) {
-      const std::int32_t q = inc[s];
-      if (!touching[q]) continue;
-      const PairResult& r = result[q];
-      if (first[q] == i) {
-        force += r.force;
-        torque += r.torque_i;
-        if (member && body[second[q]] < 0) from_free += r.force;
-      } else {
-        force -= r.force;
-        torque += r.torque_j;
-        if (member && body[first[q]] < 0) from_free -= r.force;
+      force += slot_force[s];
+      torque += slot_torque[s];
+    }
+    if (member) {
+      for (std::int32_t s = inc_begin[i]; s < inc_begin[i + 1]; ++s) {
+        if (body[partner[s]] < 0) from_free += slot_force[s];
       }
     }
     for (std::size_t k = 0; k < nw; ++k) {

@@ -128,7 +128,8 @@ void World::update_neighbors(bool force_rebuild) {
   const std::size_t pairs = neighbors_.pair_count();
   pair_xi_.assign(pairs, Vec3::Zero());
   pair_touching_.assign(pairs, 0);
-  pair_result_.resize(pairs);
+  slot_force_.assign(2 * pairs, Vec3::Zero());
+  slot_torque_.assign(2 * pairs, Vec3::Zero());
   pair_scalars_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());
   if (old_pair_begin_.size() != particles_.size() + 1) return;  // first build

@@ -59,6 +59,16 @@ void expect_matches_brute_force(const Box& box, std::size_t n, int threads) {
                                                                 : list.first()[q]);
     }
     EXPECT_TRUE(std::is_sorted(partners.begin(), partners.end()));
+    for (std::size_t k = 0; k < partners.size(); ++k) {
+      EXPECT_EQ(list.incidence_partner()[list.incidence_begin()[i] + k], partners[k]);
+    }
+  }
+  // Each pair's two slots point back at it.
+  for (std::size_t q = 0; q < list.pair_count(); ++q) {
+    EXPECT_EQ(list.incidence()[list.slot_of_first()[q]], static_cast<int>(q));
+    EXPECT_EQ(list.incidence()[list.slot_of_second()[q]], static_cast<int>(q));
+    EXPECT_EQ(list.incidence_partner()[list.slot_of_first()[q]], list.second()[q]);
+    EXPECT_EQ(list.incidence_partner()[list.slot_of_second()[q]], list.first()[q]);
   }
 }
 

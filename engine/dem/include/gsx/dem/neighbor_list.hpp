@@ -28,12 +28,18 @@ class NeighborList {
   // incidence()[incidence_begin()[i] .. incidence_begin()[i + 1]); each is a pair index.
   const std::vector<std::int32_t>& incidence_begin() const { return incidence_begin_; }
   const std::vector<std::int32_t>& incidence() const { return incidence_; }
+  // The partner of each incidence, and where each pair sits in its two particles' incidence
+  // lists: slot_of_first()[q] in first()[q]'s, slot_of_second()[q] in second()[q]'s.
+  const std::vector<std::int32_t>& incidence_partner() const { return incidence_partner_; }
+  const std::vector<std::int32_t>& slot_of_first() const { return slot_of_first_; }
+  const std::vector<std::int32_t>& slot_of_second() const { return slot_of_second_; }
   double skin() const { return skin_; }
   std::uint64_t builds() const { return builds_; }
 
  private:
   std::vector<std::int32_t> first_, second_, pair_begin_;
-  std::vector<std::int32_t> incidence_begin_, incidence_;
+  std::vector<std::int32_t> incidence_begin_, incidence_, incidence_partner_;
+  std::vector<std::int32_t> slot_of_first_, slot_of_second_;
   std::vector<Vec3> position_at_build_;
   // Cell grid scratch (kept to avoid reallocating at every build).
   std::vector<std::int32_t> cell_begin_, cell_particles_, particle_cell_, count_;

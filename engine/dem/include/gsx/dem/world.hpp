@@ -15,7 +15,7 @@
 //   9. clock       step += 1, time += dt
 //  10. observers   in the order they were added
 //
-// Determinism: pair forces go to a per-pair array; each particle then sums its contacts in
+// Determinism: pair forces go to per-pair slots; each particle then sums its contacts in
 // ascending partner id (walls last, in wall order) and body sums run over members in ascending
 // id. Results are bit-identical for any thread count and whatever the neighbour-list history.
 #include <cstdint>
@@ -102,11 +102,6 @@ class World {
   const NeighborList& neighbor_list() const { return neighbors_; }
 
  private:
-  struct PairResult {  // written only for touching pairs
-    Vec3 force;        // on i
-    Vec3 torque_i;
-    Vec3 torque_j;
-  };
   struct ContactScalars {  // for records
     double overlap, fn, ft_squared;
   };
@@ -136,7 +131,10 @@ class World {
   // Per pair of the neighbour list:
   std::vector<Vec3> pair_xi_;
   std::vector<std::uint8_t> pair_touching_;
-  std::vector<PairResult> pair_result_;
+  // Per incidence (the neighbour list's slots, 2 per pair): the pair's force and torque on that
+  // particle; zero while the pair does not touch, so a particle's sum runs over contiguous slots.
+  std::vector<Vec3> slot_force_;
+  std::vector<Vec3> slot_torque_;
   std::vector<ContactScalars> pair_scalars_;
   // The previous list's history, kept across a rebuild to hand it over by (i, j).
   std::vector<std::int32_t> old_second_, old_pair_begin_;
