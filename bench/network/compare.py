@@ -53,7 +53,7 @@ def read_edges(n):
 def run_bench(bench, n):
     """gsx at 1 and 2 threads and BGL, from one bench_network run: {name: (seconds, b_mean)}."""
     env = dict(os.environ, GSX_NETWORK_FIXTURES=FIXTURES, GSX_BENCH_LARGE="1")
-    out = subprocess.run([bench, f"--benchmark_filter=/{n}(/|$)", "--benchmark_format=json"],
+    out = subprocess.run([bench, f"--benchmark_filter=^(gsx_exact|bgl_brandes)/{n}/", "--benchmark_format=json"],
                          check=True, capture_output=True, text=True, env=env).stdout
     rows = {}
     for b in json.loads(out)["benchmarks"]:

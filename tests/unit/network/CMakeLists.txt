@@ -18,3 +18,7 @@ gsx_network_test(test_network_engine LABELS unit
 
 # The CSV reader and the command live in gsx_pipeline.
 gsx_network_test(test_network_cli LABELS unit SOURCES network_cli_test.cpp LIBS gsx_pipeline)
+
+# One label only: gtest_discover_tests does not pass a list of labels through intact.
+gsx_network_test(test_network_engine_slow LABELS slow
+  SOURCES betweenness_fixture_large_test.cpp LIBS gsx_network)

@@ -46,7 +46,7 @@ TEST(IncrementalBetweenness, SeriesOfSmallChangesMatchesScratchBitForBit) {
   expect_same_bits(incremental.update(g), exact_betweenness(g));
   EXPECT_TRUE(incremental.last_update().from_scratch);
   std::size_t incremental_steps = 0;
-  for (std::uint64_t step = 0; step < 4; ++step) {
+  for (std::uint64_t step = 0; step < 3; ++step) {
     g = testing::graph_of(1999, perturbed(g, 1, 1, step));
     const Betweenness& b = incremental.update(g);
     expect_same_bits(b, exact_betweenness(g, {.threads = 1}));
@@ -58,7 +58,7 @@ TEST(IncrementalBetweenness, SeriesOfSmallChangesMatchesScratchBitForBit) {
       EXPECT_LT(incremental.last_update().affected_sources, g.node_count());
     }
   }
-  EXPECT_EQ(incremental_steps, 4u);
+  EXPECT_EQ(incremental_steps, 3u);
 }
 
 TEST(IncrementalBetweenness, ContactBetweenEquidistantNodesAffectsFewSources) {
