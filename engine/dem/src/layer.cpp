@@ -235,6 +235,9 @@ const ShearParams& ShearedLayer::shear_params() const {
 double ShearedLayer::load_force() const {
   return state_->load_force();
 }
+std::uint64_t ShearedLayer::shear_start_step() const {
+  return state_->shear_start_step;
+}
 const World& ShearedLayer::world() const {
   return *state_->world;
 }
