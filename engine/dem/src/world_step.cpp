@@ -1,17 +1,31 @@
 // The time loop (velocity Verlet) in the order documented in world.hpp, and the neighbour-list
 // update that hands the tangential history over from the old list to the new one.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "gsx/dem/world.hpp"
 
 namespace gsx::dem {
 
+namespace {
+
+// Wraps one coordinate into [lo, hi) and counts the crossing in `image`.
+inline void wrap_coordinate(double& x, double lo, double hi, std::int32_t& image) {
+  if (x < hi && x >= lo) return;
+  const double l = hi - lo;
+  const double k = std::floor((x - lo) / l);
+  x -= k * l;
+  if (x >= hi) x -= l;  // rounding at the upper edge
+  if (x < lo) x = lo;
+  image += static_cast<std::int32_t>(k);
+}
+
+}  // namespace
+
 void World::step() {
   if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
-  half_kick();
-  drift();
-  wrap_free_particles();
+  kick_drift_wrap();  // steps 1-3
   place_members();
   update_neighbors(false);
   compute_forces(true);
@@ -20,9 +34,6 @@ void World::step() {
     if (controllers_[k]) controllers_[k](*this, bodies_[k]);
   }
   half_kick();
-  for (const RigidBody& b : bodies_) {
-    for (std::int32_t i : b.members) particles_.velocity[i] = b.velocity;
-  }
   ++step_;
   time_ += params_.timestep;
   for (const StepObserver& observer : observers_) observer(*this);
@@ -32,16 +43,8 @@ void World::run(std::uint64_t steps) {
   for (std::uint64_t s = 0; s < steps; ++s) step();
 }
 
-void World::half_kick() {
+void World::kick_bodies() {
   const double h = 0.5 * params_.timestep;
-  Particles& p = particles_;
-  const long long n = static_cast<long long>(p.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
-  for (long long i = 0; i < n; ++i) {
-    if (p.body[i] >= 0) continue;
-    p.velocity[i] += (h / p.mass[i]) * p.force[i];
-    p.angular_velocity[i] += (h / p.inertia[i]) * p.torque[i];
-  }
   for (RigidBody& b : bodies_) {
     for (int a = 0; a < 3; ++a) {
       if (b.motion[a] != AxisMotion::kFree) continue;
@@ -51,14 +54,33 @@ void World::half_kick() {
   }
 }
 
-void World::drift() {
+// Half-kick, drift and periodic wrap, fused per particle (each particle's three updates are
+// independent of every other particle's, so this is the documented order).
+void World::kick_drift_wrap() {
+  const double h = 0.5 * params_.timestep;
   const double dt = params_.timestep;
-  Particles& p = particles_;
-  const long long n = static_cast<long long>(p.size());
+  const Box box = params_.box;
+  Vec3* const x = particles_.position.data();
+  Vec3* const v = particles_.velocity.data();
+  Vec3* const w = particles_.angular_velocity.data();
+  const Vec3* const f = particles_.force.data();
+  const Vec3* const t = particles_.torque.data();
+  const double* const m = particles_.mass.data();
+  const double* const inertia = particles_.inertia.data();
+  const std::int32_t* const body = particles_.body.data();
+  std::array<std::int32_t, 3>* const image = particles_.image.data();
+  const long long n = static_cast<long long>(particles_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
   for (long long i = 0; i < n; ++i) {
-    if (p.body[i] < 0) p.position[i] += dt * p.velocity[i];
+    if (body[i] >= 0) continue;
+    v[i] += (h / m[i]) * f[i];
+    w[i] += (h / inertia[i]) * t[i];
+    x[i] += dt * v[i];
+    for (int a = 0; a < 3; ++a) {
+      if (box.periodic[a]) wrap_coordinate(x[i][a], box.lo[a], box.hi[a], image[i][a]);
+    }
   }
+  kick_bodies();
   for (RigidBody& b : bodies_) {
     for (int a = 0; a < 3; ++a) {
       if (b.motion[a] == AxisMotion::kFixed) {
@@ -70,24 +92,36 @@ void World::drift() {
   }
 }
 
+// The second half-kick; members take their body's new velocity.
+void World::half_kick() {
+  const double h = 0.5 * params_.timestep;
+  Vec3* const v = particles_.velocity.data();
+  Vec3* const w = particles_.angular_velocity.data();
+  const Vec3* const f = particles_.force.data();
+  const Vec3* const t = particles_.torque.data();
+  const double* const m = particles_.mass.data();
+  const double* const inertia = particles_.inertia.data();
+  const std::int32_t* const body = particles_.body.data();
+  const long long n = static_cast<long long>(particles_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
+  for (long long i = 0; i < n; ++i) {
+    if (body[i] >= 0) continue;
+    v[i] += (h / m[i]) * f[i];
+    w[i] += (h / inertia[i]) * t[i];
+  }
+  kick_bodies();
+  for (const RigidBody& b : bodies_) {
+    for (std::int32_t i : b.members) v[i] = b.velocity;
+  }
+}
+
 void World::wrap_free_particles() {
   const Box& box = params_.box;
   Particles& p = particles_;
-  for (int a = 0; a < 3; ++a) {
-    if (!box.periodic[a]) continue;
-    const double lo = box.lo[a];
-    const double hi = box.hi[a];
-    const double l = hi - lo;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.body[i] >= 0) continue;
-      double& x = p.position[i][a];
-      if (x >= hi || x < lo) {
-        const double k = std::floor((x - lo) / l);
-        x -= k * l;
-        if (x >= hi) x -= l;  // rounding at the upper edge
-        if (x < lo) x = lo;
-        p.image[i][a] += static_cast<std::int32_t>(k);
-      }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] >= 0) continue;
+    for (int a = 0; a < 3; ++a) {
+      if (box.periodic[a]) wrap_coordinate(p.position[i][a], box.lo[a], box.hi[a], p.image[i][a]);
     }
   }
 }

@@ -112,8 +112,9 @@ class World {
   void update_neighbors(bool force_rebuild);
   void apply_pending_history();
   void compute_forces(bool update_history);
+  void kick_drift_wrap();
   void half_kick();
-  void drift();
+  void kick_bodies();
   void wrap_free_particles();
   void place_members();
   void sum_body_forces();
