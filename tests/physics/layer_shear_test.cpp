@@ -1,0 +1,87 @@
+// A sheared layer under the servo-controlled top plate: the normal stress it holds on average
+// and the friction coefficient it settles at (DESIGN.md, The physical model).
+//
+// CI-sized layers: a few hundred grains of the paper's 90-150 um between corrugated plates,
+// with Y = 20 GPa and dt = 27 ns (0.29 of the Rayleigh time, as the paper's 15 ns is at 65 GPa)
+// so the shear covers enough strain in seconds. Shear at 0.05 m/s keeps I below 1e-3.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "gsx/dem/layer.hpp"
+
+namespace gsx::dem {
+namespace {
+
+LayerSpec ci_layer(std::size_t grains, double length_x) {
+  LayerSpec spec;
+  spec.grain_count = grains;
+  spec.length_x = length_x;
+  spec.thickness_y = 1.0e-3;
+  spec.depth_z = 0.6e-3;
+  spec.grain.youngs_modulus = 20e9;
+  spec.timestep = 27e-9;
+  spec.seed = 5;
+  return spec;
+}
+
+struct ShearRecord {
+  std::vector<LayerSample> rows;
+  double mean(double LayerSample::*field, double from_displacement) const {
+    double sum = 0;
+    int n = 0;
+    for (const LayerSample& s : rows) {
+      if (s.shear_displacement < from_displacement) continue;
+      sum += s.*field;
+      ++n;
+    }
+    return n > 0 ? sum / n : 0;
+  }
+};
+
+ShearRecord shear(ShearedLayer& layer, double velocity, double displacement) {
+  ShearParams params;
+  params.velocity = velocity;
+  params.sample_interval = 100 * layer.spec().timestep;
+  layer.start_shear(params);
+  ShearRecord record;
+  LayerCallbacks callbacks;
+  callbacks.on_sample = [&](const LayerSample& s) { record.rows.push_back(s); };
+  layer.advance(layer.steps_for(displacement / velocity), callbacks);
+  return record;
+}
+
+TEST(LayerShear, ConstantForceLoadIsHeldOnAverage) {
+  ShearedLayer layer = ShearedLayer::pack(ci_layer(200, 1.2e-3), 1);
+  const LayerLoad load{LoadingProtocol::kConstantForce, 0, 0.3};
+  const ConsolidationResult c = layer.consolidate(load, ConsolidationParams{});
+  ASSERT_TRUE(c.reached);
+  EXPECT_NEAR(c.final_state.normal_force, 0.3, 0.01 * 0.3);
+  const ShearRecord r = shear(layer, 0.05, 20e-6);
+  ASSERT_GT(r.rows.size(), 100u);
+  EXPECT_NEAR(r.mean(&LayerSample::normal_force, 0), 0.3, 0.02 * 0.3);
+}
+
+TEST(LayerShearSlow, HoldsTheNormalStressAndMuSettlesInAPlausibleRange) {
+  ShearedLayer layer = ShearedLayer::pack(ci_layer(500, 1.6e-3), 1);
+  const LayerLoad load;  // constant_pressure, 500 kPa
+  const ConsolidationResult c = layer.consolidate(load, ConsolidationParams{});
+  ASSERT_TRUE(c.reached);
+  // A loose frictional packing between rough plates: porosity and coordination of random
+  // loose packings (solid fraction ~0.5-0.6, z ~ 3.5-4.5 without rattler removal).
+  EXPECT_GT(c.final_state.porosity, 0.35);
+  EXPECT_LT(c.final_state.porosity, 0.55);
+  EXPECT_GT(c.final_state.coordination, 3.0);
+  const ShearRecord r = shear(layer, 0.05, 0.25e-3);
+  // After 0.1 mm (~10% strain) the layer is in steady shear.
+  const double sigma = r.mean(&LayerSample::normal_stress, 0.1e-3);
+  EXPECT_NEAR(sigma, 500e3, 0.02 * 500e3);
+  const double mu = r.mean(&LayerSample::mu, 0.1e-3);
+  EXPECT_GT(mu, 0.2);
+  EXPECT_LT(mu, 0.6);
+  for (const LayerSample& s : r.rows) ASSERT_LT(s.inertial_number, 1e-3);
+  EXPECT_LT(layer.max_inertial_number(), 1e-3);
+}
+
+}  // namespace
+}  // namespace gsx::dem
