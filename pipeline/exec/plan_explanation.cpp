@@ -22,8 +22,9 @@ std::string why_not_done(const dag::Stage& stage, const experiment::Experiment& 
   }
   if (store == nullptr) return "new";
   for (const auto& placement : stage.placements) {
-    const auto previous = store->previous_stage(
-        experiment.name, experiment.hash, experiment.runs[placement.run].label, placement.role);
+    const auto previous =
+        store->previous_stage(experiment.name, experiment.hash,
+                              experiment.runs[placement.run].label, placement.run, placement.role);
     if (!previous || previous->key == stage.key) continue;
     const auto differences =
         util::json_differences(nlohmann::json::parse(previous->params_json), stage.params);

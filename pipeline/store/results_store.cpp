@@ -336,15 +336,25 @@ std::unordered_map<std::string, StageRecord> ResultsStore::stage_records() {
 std::optional<PreviousStage> ResultsStore::previous_stage(const std::string& experiment_name,
                                                           const std::string& current_hash,
                                                           const std::string& run_label,
+                                                          std::size_t run_index,
                                                           const std::string& role) {
+  // The newest earlier version of the experiment; in it the run of the same label, else the run
+  // at the same position (a swept value that changed changes the label).
   Statement s = db_.prepare(
-      "SELECT s.stage_key, s.params_json, s.physics_version FROM experiments e "
-      "JOIN runs r ON r.experiment_id = e.experiment_id "
-      "JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role = ?3 "
+      "WITH previous AS (SELECT experiment_id FROM experiments WHERE name = ?1 AND "
+      "experiment_hash <> ?2 ORDER BY last_run_at DESC, experiment_id DESC LIMIT 1), "
+      "candidates AS (SELECT r.run_id, r.run_label = ?3 AS same_label, "
+      "row_number() OVER (ORDER BY r.run_id) - 1 AS position FROM runs r "
+      "WHERE r.experiment_id = (SELECT experiment_id FROM previous)) "
+      "SELECT s.stage_key, s.params_json, s.physics_version FROM candidates c "
+      "JOIN run_stages rs ON rs.run_id = c.run_id AND rs.role = ?5 "
       "JOIN stages s ON s.stage_key = rs.stage_key "
-      "WHERE e.name = ?1 AND e.experiment_hash <> ?4 AND r.run_label = ?2 "
-      "ORDER BY e.last_run_at DESC, e.experiment_id DESC LIMIT 1");
-  s.bind(1, experiment_name).bind(2, run_label).bind(3, role).bind(4, current_hash);
+      "WHERE c.same_label OR c.position = ?4 ORDER BY c.same_label DESC LIMIT 1");
+  s.bind(1, experiment_name)
+      .bind(2, current_hash)
+      .bind(3, run_label)
+      .bind(4, static_cast<std::int64_t>(run_index))
+      .bind(5, role);
   if (!s.step()) return std::nullopt;
   PreviousStage previous{s.column_text(0), s.column_text(1), s.column_text(2), {}};
   Statement inputs =

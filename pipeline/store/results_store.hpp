@@ -46,7 +46,8 @@ struct WorkerAccount {
   std::optional<std::string> error_text;
 };
 
-// The same stage role in the newest earlier version of an experiment (for "invalidated by").
+// The same stage role in the newest earlier version of an experiment, in the run of the same
+// label or else at the same position (for "invalidated by").
 struct PreviousStage {
   std::string key;
   std::string params_json;
@@ -84,7 +85,7 @@ class ResultsStore {
   std::unordered_map<std::string, StageRecord> stage_records();
   std::optional<PreviousStage> previous_stage(const std::string& experiment_name,
                                               const std::string& current_hash,
-                                              const std::string& run_label,
+                                              const std::string& run_label, std::size_t run_index,
                                               const std::string& role);
 
  private:

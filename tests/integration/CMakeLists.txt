@@ -1,0 +1,21 @@
+# Integration tests: whole `gsx run`s into temporary workdirs. gsx_synthetic is the gsx command
+# line with test-double stage kinds (no physics) so that executor, resume and store tests take
+# seconds; engine_run_test runs the real gsx on a tiny layer.
+add_executable(gsx_synthetic synthetic_gsx_main.cpp synthetic_stages.cpp)
+target_include_directories(gsx_synthetic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gsx_synthetic PRIVATE gsx_pipeline gsx_compiler_policy)
+
+add_executable(test_pipeline_integration executor_test.cpp gsx_process.cpp)
+target_link_libraries(test_pipeline_integration PRIVATE gsx_pipeline GTest::gtest_main
+                      gsx_compiler_policy)
+target_compile_definitions(test_pipeline_integration PRIVATE
+  GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>")
+add_dependencies(test_pipeline_integration gsx_synthetic)
+gtest_discover_tests(test_pipeline_integration PROPERTIES LABELS integration)
+
+add_executable(test_pipeline_engine_run engine_run_test.cpp gsx_process.cpp)
+target_link_libraries(test_pipeline_engine_run PRIVATE gsx_pipeline GTest::gtest_main
+                      gsx_compiler_policy)
+target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET_FILE:gsx>")
+add_dependencies(test_pipeline_engine_run gsx)
+gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS "integration;slow")

@@ -1,0 +1,127 @@
+// The real gsx on a tiny layer: every stage kind drives the engine (pack, consolidate, shear in
+// two segments, analyze, events, report), and a run killed with SIGKILL at several points then
+// resumed gives bit-identical results, rows and artifacts, to an uninterrupted one.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "gsx_process.hpp"
+
+namespace gsx::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGsx = GSX_BINARY;
+
+class EngineRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("gsx_engine_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    experiment_ = root_ / "tiny.json";
+    std::ofstream(experiment_) << R"({
+      "name": "tiny",
+      "base": {
+        "particles": {"count": 100},
+        "box": {"lx": "1 mm", "ly": "0.5 mm", "lz": "0.8 mm"},
+        "loading": {"confining_stress": "500 kPa"},
+        "consolidation": {"max_duration": "1 ms"},
+        "shear": {"velocity": "6 mm/s", "displacement": "0.006 mm", "segment_displacement": "0.003 mm"},
+        "outputs": {"sample_interval": "5 us", "snapshot_interval": "0.1 ms"}
+      }
+    })";
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+  ProcessResult run(const fs::path& workdir) {
+    return run_process({kGsx, "run", experiment_.string(), "--workdir", workdir.string(), "--jobs",
+                        "2", "--progress", "log"});
+  }
+  fs::path root_;
+  fs::path experiment_;
+};
+
+TEST_F(EngineRun, RunsEveryStageKindIntoTheStore) {
+  const fs::path w = root_ / "w";
+  const auto result = run(w);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const fs::path db = w / "gsx.sqlite";
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 8);
+  EXPECT_GT(count_rows(db, "SELECT count(*) FROM run_time_series"), 100);
+  EXPECT_GT(count_rows(db, "SELECT count(*) FROM run_network"), 5);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM run_network WHERE b_mean < 0 OR b_mean > 1 OR "
+                       "nodes <> 100"),
+            0);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM run_time_series WHERE NOT (thickness > 0 AND "
+                       "porosity > 0 AND porosity < 1)"),
+            0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM particle_snapshots"),
+            count_rows(db, "SELECT count(*) FROM network_measures"));
+  EXPECT_TRUE(fs::exists(w / "figures" / "friction_b_base.svg"));
+}
+
+TEST_F(EngineRun, KillNineAtSeveralPointsThenResumeIsBitIdentical) {
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run(reference).exit_code, 0);
+  const std::string expected = dump_results(reference / "gsx.sqlite");
+  const fs::path w = root_ / "w";
+  for (int delay_ms : {700, 1500, 2500, 3500}) {
+    const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
+                                     "--jobs", "2", "--progress", "log"},
+                                    root_ / "kill.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    wait_process(pid);
+  }
+  const auto last = run(w);
+  ASSERT_EQ(last.exit_code, 0) << last.output;
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
+}
+
+TEST_F(EngineRun, SigtermCheckpointsTheShearAndResumesBitIdentically) {
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run(reference).exit_code, 0);
+  const fs::path w = root_ / "w";
+  const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
+                                   "--jobs", "1", "--progress", "log"},
+                                  root_ / "term.out");
+  // Wait until a shear segment is running, then ask the run to stop.
+  const fs::path db = w / "gsx.sqlite";
+  for (int i = 0; i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    try {
+      if (count_rows(db,
+                     "SELECT count(*) FROM stages WHERE kind = 'shear' AND status = "
+                     "'running'") > 0) {
+        break;
+      }
+    } catch (const std::exception&) {
+      // The database is not there, or not migrated, yet.
+    }
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_process(pid), 130);
+  bool checkpoint = false;
+  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
+    checkpoint = checkpoint || entry.path().filename() == "resume.json";
+  }
+  EXPECT_TRUE(checkpoint);
+  ASSERT_EQ(run(w).exit_code, 0);
+  EXPECT_EQ(dump_results(db), dump_results(reference / "gsx.sqlite"));
+}
+
+}  // namespace
+}  // namespace gsx::testing

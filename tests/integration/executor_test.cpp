@@ -1,0 +1,231 @@
+// End-to-end runs of the executor and the store with the synthetic stage kinds: run, resume,
+// failures and retries, locks, damaged artifacts, SIGTERM, and SIGKILL at several points.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "gsx_process.hpp"
+
+namespace gsx::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kGsx = GSX_SYNTHETIC_BINARY;
+
+class Executor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("gsx_it_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    experiment_ = write_experiment("sweep.json", {"1 MPa", "2 MPa", "3 MPa"});
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  fs::path write_experiment(const std::string& name, const std::vector<std::string>& stresses) {
+    std::string list;
+    for (const auto& s : stresses) list += (list.empty() ? "\"" : ", \"") + s + "\"";
+    const fs::path path = root_ / name;
+    std::ofstream(path) << R"({
+      "name": "it",
+      "base": {
+        "particles": {"count": 300},
+        "box": {"lx": "2 mm", "ly": "0.5 mm", "lz": "0.8 mm"},
+        "shear": {"velocity": "6 mm/s", "displacement": "0.03 mm", "segment_displacement": "0.01 mm"},
+        "outputs": {"sample_interval": "1 us", "snapshot_interval": "0.5 ms"}
+      },
+      "sweep": {"loading.confining_stress": [)" +
+                               list + R"(]}
+    })";
+    return path;
+  }
+  ProcessResult gsx(std::vector<std::string> args,
+                    const std::map<std::string, std::string>& env = {}) {
+    args.insert(args.begin(), kGsx);
+    return run_process(args, env);
+  }
+  ProcessResult run(const fs::path& workdir, std::vector<std::string> extra = {},
+                    const std::map<std::string, std::string>& env = {}) {
+    std::vector<std::string> args{
+        "run", experiment_.string(), "--workdir", workdir.string(), "--jobs",
+        "2",   "--progress",         "log"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return gsx(args, env);
+  }
+  fs::path root_;
+  fs::path experiment_;
+};
+
+TEST_F(Executor, RunsAllStagesOnceAndResumeRunsNothing) {
+  const fs::path w = root_ / "w";
+  const auto first = run(w);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const fs::path db = w / "gsx.sqlite";
+  // 1 pack + 3 x (consolidate + 3 shear + 3 analyze + events) + 1 report
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 26);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM time_series"), 3 * 3 * 50);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM run_time_series WHERE confining_stress = 2e6"),
+            150);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM provenance"), 26);
+  EXPECT_TRUE(fs::exists(w / "figures" / "summary.svg"));
+  const std::string results = dump_results(db);
+  const auto again = run(w);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("done: "), std::string::npos) << again.output;  // nothing re-ran
+  EXPECT_EQ(dump_results(db), results);
+  const auto status = gsx({"status", "--workdir", w.string()});
+  EXPECT_EQ(status.exit_code, 0);
+  EXPECT_NE(status.output.find("loading.confining_stress=2e+06     10/10     done"),
+            std::string::npos)
+      << status.output;
+}
+
+TEST_F(Executor, DryRunSaysWhatWouldRunAndWhyAndWritesNothing) {
+  const fs::path w = root_ / "w";
+  const auto fresh = gsx({"run", experiment_.string(), "--workdir", w.string(), "--dry-run"});
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.output;
+  EXPECT_NE(fresh.output.find("run    "), std::string::npos);
+  EXPECT_NE(fresh.output.find(": new"), std::string::npos);
+  EXPECT_FALSE(fs::exists(w));
+  ASSERT_EQ(run(w).exit_code, 0);
+  experiment_ = write_experiment("changed.json", {"1 MPa", "2 MPa", "4 MPa"});
+  const auto changed = gsx({"run", experiment_.string(), "--workdir", w.string(), "--dry-run"});
+  ASSERT_EQ(changed.exit_code, 0) << changed.output;
+  EXPECT_NE(changed.output.find("invalidated by loading.confining_stress: 3000000.0 -> 4000000.0"),
+            std::string::npos)
+      << changed.output;
+  EXPECT_NE(changed.output.find("done   "), std::string::npos);
+  EXPECT_NE(changed.output.find("9 of 26 stage(s) would run"), std::string::npos) << changed.output;
+}
+
+TEST_F(Executor, FailedStageIsReportedItsDependantsSkippedOthersFinish) {
+  const fs::path w = root_ / "w";
+  const auto result = run(w, {}, {{"GSX_SYNTHETIC_FAIL", "consolidate"}});
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("synthetic failure of consolidate"), std::string::npos)
+      << result.output;
+  const fs::path db = w / "gsx.sqlite";
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'failed'"), 1);
+  // Its 3 shear, 3 analyze, events and the report are skipped; the other two runs finish.
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'skipped'"), 8);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 1 + 2 * 8);
+  // Without the failure, the same command finishes what is left.
+  ASSERT_EQ(run(w).exit_code, 0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 26);
+}
+
+TEST_F(Executor, RetriesAFailedStage) {
+  const fs::path w = root_ / "w";
+  const auto result = run(w, {"--retries", "1"}, {{"GSX_SYNTHETIC_FAIL_ONCE", "report"}});
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("retrying (1 of 1)"), std::string::npos) << result.output;
+  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT attempts FROM stages WHERE kind = 'report'"), 2);
+}
+
+TEST_F(Executor, DamagedArtifactIsRecomputedToTheSameBytes) {
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  const std::string results = dump_results(w / "gsx.sqlite");
+  fs::path victim;
+  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
+    if (entry.path().filename() == "time_series.tsv") victim = entry.path();
+  }
+  ASSERT_FALSE(victim.empty());
+  std::ofstream(victim, std::ios::app) << "garbage\n";
+  const auto again = run(w);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("does not match its SHA-256; recomputing"), std::string::npos);
+  EXPECT_NE(again.output.find("1 recomputed"), std::string::npos);
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
+}
+
+TEST_F(Executor, SecondRunOnALockedWorkdirRefuses) {
+  const fs::path w = root_ / "w";
+  const pid_t first = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
+                                     "--jobs", "1", "--progress", "log"},
+                                    root_ / "first.out", {{"GSX_SYNTHETIC_CHUNK_MS", "100"}});
+  while (!fs::exists(w / "gsx.sqlite")) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto second = run(w);
+  EXPECT_EQ(second.exit_code, 4) << second.output;
+  EXPECT_NE(second.output.find("is in use by gsx process " + std::to_string(first)),
+            std::string::npos)
+      << second.output;
+  ::kill(first, SIGKILL);
+  wait_process(first);
+  // The dead owner's lock is taken over.
+  const auto third = run(w);
+  EXPECT_EQ(third.exit_code, 0) << third.output;
+}
+
+TEST_F(Executor, SigtermCheckpointsAndTheRerunGivesTheSameResults) {
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run(reference).exit_code, 0);
+  const fs::path w = root_ / "w";
+  const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
+                                   "--jobs", "2", "--progress", "log"},
+                                  root_ / "term.out", {{"GSX_SYNTHETIC_CHUNK_MS", "60"}});
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_process(pid), 130);
+  EXPECT_GT(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM stages WHERE status = 'pending'"),
+            0);
+  ASSERT_EQ(run(w).exit_code, 0);
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
+}
+
+TEST_F(Executor, KillNineAtSeveralPointsThenResumeEqualsAnUninterruptedRun) {
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run(reference).exit_code, 0);
+  const std::string expected = dump_results(reference / "gsx.sqlite");
+  const fs::path w = root_ / "w";
+  for (int delay_ms : {150, 400, 250, 600, 350}) {
+    const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
+                                     "--jobs", "2", "--progress", "log"},
+                                    root_ / "kill.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    wait_process(pid);
+  }
+  const auto last = run(w);
+  ASSERT_EQ(last.exit_code, 0) << last.output;
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
+  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM time_series"), 450);
+}
+
+TEST_F(Executor, InvalidExperimentWritesNothing) {
+  const fs::path bad = root_ / "bad.json";
+  std::ofstream(bad) << R"({"name": "x", "base": {"particles": {}}})";
+  const fs::path w = root_ / "w";
+  const auto result = gsx({"run", bad.string(), "--workdir", w.string()});
+  EXPECT_EQ(result.exit_code, 3);
+  EXPECT_NE(result.output.find("/base/particles: missing required key \"count\""),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(w));
+}
+
+TEST_F(Executor, QueryIsReadOnlyAndFormats) {
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  const auto csv = gsx({"query", "--workdir", w.string(), "--format", "csv",
+                        "SELECT run_label, confining_stress / 1e6 AS mpa FROM runs ORDER BY run_id "
+                        "LIMIT 1"});
+  EXPECT_EQ(csv.output, "run_label,mpa\nloading.confining_stress=1e+06,1\n");
+  const auto json =
+      gsx({"query", "--workdir", w.string(), "--format", "json", "SELECT count(*) AS n FROM runs"});
+  EXPECT_NE(json.output.find("\"n\": 3"), std::string::npos) << json.output;
+  const auto write = gsx({"query", "--workdir", w.string(), "DELETE FROM runs"});
+  EXPECT_EQ(write.exit_code, 3);
+  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM runs"), 3);
+}
+
+}  // namespace
+}  // namespace gsx::testing
