@@ -102,10 +102,16 @@ void ingest_time_series(benchmark::State& state) {
   }
   auto store = gsx::store::ResultsStore::open_for_writing(dir / "gsx.sqlite");
   int iteration = 0;
+  auto stage = store.database().prepare(
+      "INSERT INTO stages (stage_key, kind, params_json, physics_version, threads, status) "
+      "VALUES (?, 'shear', '{}', 'bench', 1, 'running')");
   for (auto _ : state) {
+    const std::string key = "stage" + std::to_string(iteration++);
+    stage.bind(1, key);
+    stage.run();
     gsx::store::Transaction transaction(store.database());
-    benchmark::DoNotOptimize(gsx::store::ingest_table_rows(
-        store.database(), "time_series", "stage" + std::to_string(iteration++), dir / "ts.tsv"));
+    benchmark::DoNotOptimize(
+        gsx::store::ingest_table_rows(store.database(), "time_series", key, dir / "ts.tsv"));
     transaction.commit();
   }
   state.counters["rows_per_second"] =
