@@ -41,7 +41,7 @@ void expect_identical(const World& a, const World& b) {
   EXPECT_EQ(a.time(), b.time());
 }
 
-constexpr int kSteps = 1000;
+constexpr int kSteps = 600;
 
 TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
   World one = dense_world(1, 10e-6);

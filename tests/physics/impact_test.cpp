@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "physics_scenes.hpp"
 
@@ -91,6 +92,8 @@ TEST_P(Restitution, MeasuredEqualsInputWithinOnePercent) {
     const ImpactResult got = run_impact(wall, e, 0.2, 15e-9);
     const double measured = -got.v_after / got.v_before;
     EXPECT_NEAR(measured / e, 1.0, 0.01) << (wall ? "wall" : "sphere") << " e=" << e;
+    ::testing::Test::RecordProperty(wall ? "measured_e_wall" : "measured_e_sphere",
+                                    std::to_string(measured));
   }
 }
 

@@ -5,6 +5,7 @@
 // tangential force reverses during the impact (Maw, Barber & Fawcett 1976).
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "physics_scenes.hpp"
@@ -58,6 +59,10 @@ TEST(ObliqueImpact, GrossSlidingFollowsImpulseTheory) {
     EXPECT_NEAR(dvt / expected_dvt, 1.0, 0.01) << "e=" << e;
     const double expected_w = -2.5 * mu * (1 + e) * vn / r;  // spin about -z for motion along +x
     EXPECT_NEAR(got.w_after.z() / expected_w, 1.0, 0.01) << "e=" << e;
+    const std::string tag = e == 1.0 ? "e1" : "e087";
+    ::testing::Test::RecordProperty("dvt_ratio_" + tag, std::to_string(dvt / expected_dvt));
+    ::testing::Test::RecordProperty("spin_ratio_" + tag,
+                                    std::to_string(got.w_after.z() / expected_w));
     EXPECT_EQ(got.w_after.x(), 0.0);
     // Sliding all along: no step sticks.
     for (bool s : got.stuck) EXPECT_FALSE(s);
