@@ -15,7 +15,10 @@
 
 namespace gsx::network::detail {
 
-inline constexpr int kLanes = 8;
+// Measured on the 7996-node fixture (CPU time per source, AVX-512 host): 4 lanes beat 8 by
+// 10-20 % and beat 2; over 8 lanes a node sits at ~3.3 different levels, so wider batches
+// mostly carry idle lanes, and more memory per node.
+inline constexpr int kLanes = 4;
 
 class BatchedBrandes {
  public:
