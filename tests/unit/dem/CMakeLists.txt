@@ -4,7 +4,7 @@ file(GLOB GSX_DEM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_tes
 foreach(source ${GSX_DEM_UNIT_TESTS})
   get_filename_component(name ${source} NAME_WE)
   add_executable(dem_${name} ${source})
-  if(name MATCHES "^scene_")
+  if(name MATCHES "^(scene_|layer_scene_)")
     target_link_libraries(dem_${name} PRIVATE gsx_pipeline GTest::gtest_main gsx_compiler_policy)
   else()
     target_link_libraries(dem_${name} PRIVATE gsx_dem GTest::gtest_main gsx_compiler_policy)
