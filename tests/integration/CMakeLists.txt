@@ -18,4 +18,4 @@ target_link_libraries(test_pipeline_engine_run PRIVATE gsx_pipeline GTest::gtest
                       gsx_compiler_policy)
 target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET_FILE:gsx>")
 add_dependencies(test_pipeline_engine_run gsx)
-gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS "integration;slow")
+gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS integration)

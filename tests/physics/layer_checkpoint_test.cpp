@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -99,7 +100,8 @@ TEST_P(LayerCheckpoint, ResumeIsBitIdenticalToNeverStopping) {
     EXPECT_TRUE(same_bits(rows_straight[15 + k], rows_resumed[k])) << "row " << k;
   }
   // The plate moved and the gouge carried load: the comparison was not of a frozen system.
-  EXPECT_GT(rows_resumed.back().shear_displacement, 0.0);
+  // (Through the drive spring the plate may first recoil, so only |displacement| is checked.)
+  EXPECT_GT(std::abs(rows_resumed.back().shear_displacement), 0.0);
   EXPECT_GT(rows_resumed.back().normal_force, 0.0);
   EXPECT_GT(resumed.world().contact_history().size(), 100u);
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "layer_state.hpp"
 
@@ -46,6 +47,27 @@ bool due(std::uint64_t step, std::uint64_t origin, std::uint64_t every) {
   return every > 0 && step >= origin && (step - origin) % every == 0;
 }
 
+// Kinetic energy of the gouge grains that touch something. Rattlers (no contact, no gravity, no
+// rolling resistance) may drift or spin for ever and say nothing about the skeleton's rest.
+double skeleton_kinetic_energy(const detail::LayerState& s) {
+  const World& world = *s.world;
+  const Particles& p = world.particles();
+  const std::size_t n = s.spec.grain_count;
+  std::vector<bool> touching(n, false);
+  for (const ContactRecord& c : world.contacts()) {
+    if (c.overlap <= 0) continue;
+    if (static_cast<std::size_t>(c.i) < n) touching[c.i] = true;
+    if (c.j >= 0 && static_cast<std::size_t>(c.j) < n) touching[c.j] = true;
+  }
+  double energy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!touching[i]) continue;
+    energy += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
+                     p.inertia[i] * p.angular_velocity[i].squaredNorm());
+  }
+  return energy;
+}
+
 // The consolidation criterion of ConsolidationParams.
 bool at_equilibrium(const detail::LayerState& s, const LayerSample& now) {
   const ConsolidationParams& p = s.consolidation;
@@ -53,7 +75,7 @@ bool at_equilibrium(const detail::LayerState& s, const LayerSample& now) {
   const double d3 = s.mean_diameter * s.mean_diameter * s.mean_diameter;
   const double energy_scale = static_cast<double>(s.spec.grain_count) * sigma * d3;
   const RigidBody& top = s.world->bodies()[detail::kTopPlate];
-  return now.kinetic_energy <= p.kinetic_energy_tolerance * energy_scale &&
+  return skeleton_kinetic_energy(s) <= p.kinetic_energy_tolerance * energy_scale &&
          top.velocity.norm() <= p.plate_speed_tolerance &&
          std::abs(now.normal_force - s.load_force()) <= p.force_tolerance * s.load_force();
 }

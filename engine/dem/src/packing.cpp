@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -102,6 +103,31 @@ class CellGrid {
   std::vector<std::vector<std::size_t>> cells_;
 };
 
+// Reorders the spheres by cells d_max wide, y slowest and x fastest, so that spheres which touch
+// have nearby indices: the force loops then read their partners from cache instead of from all
+// over memory. y slowest keeps the order good under shear, which moves whole y-bands along x.
+void sort_by_cells(const PackingParams& p, SpherePacking& s) {
+  const auto cell = [&p](const Eigen::Vector3d& x, int a) {
+    return static_cast<long long>(std::floor((x[a] - p.lo[a]) / p.d_max));
+  };
+  std::vector<std::size_t> order(s.positions.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<std::array<long long, 3>> key(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    key[i] = {cell(s.positions[i], 1), cell(s.positions[i], 2), cell(s.positions[i], 0)};
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&key](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  SpherePacking sorted;
+  sorted.positions.reserve(order.size());
+  sorted.radii.reserve(order.size());
+  for (std::size_t i : order) {
+    sorted.positions.push_back(s.positions[i]);
+    sorted.radii.push_back(s.radii[i]);
+  }
+  s = std::move(sorted);
+}
+
 }  // namespace
 
 double mean_sphere_volume(double d_min, double d_max) {
@@ -143,6 +169,7 @@ SpherePacking generate_packing(const PackingParams& params) {
                                " attempts; make the box larger");
     }
   }
+  sort_by_cells(params, packing);
   return packing;
 }
 

@@ -2,8 +2,12 @@
 // pass over the particles that gathers each particle's contacts in ascending partner id, adds
 // its wall contacts (in wall order) and gravity. Both passes are parallel and the result does
 // not depend on the thread count or on the list (pairs out of contact contribute nothing).
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 
+#include "contact_batch.hpp"
 #include "gsx/dem/hertz_history.hpp"
 #include "gsx/dem/world.hpp"
 
@@ -47,15 +51,27 @@ void World::compute_forces(bool update_history) {
   ContactScalars* const scalars = pair_scalars_.data();
   const bool parallel = particles_.size() >= 512;
 
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel)
-  for (long long q = 0; q < pairs; ++q) {
-    const std::int32_t i = first[q];
-    const std::int32_t j = second[q];
-    const Vec3 d = box.minimum_image(position[i] - position[j]);
-    const double rsum = radius[i] + radius[j];
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= rsum * rsum) {
-      if (touching[q]) {
+  std::int32_t* const touching_now = touching_pairs_.data();
+
+  // Each thread takes one contiguous block of pairs: first it lists the pairs in contact (a
+  // branch-free append, since which pairs of the list touch is unpredictable), then evaluates
+  // only those, in vectorised batches (contact_batch.hpp).
+#pragma omp parallel num_threads(threads_) if (parallel)
+  {
+    const long long team = omp_get_num_threads();
+    const long long member = omp_get_thread_num();
+    const long long lo = pairs * member / team;
+    const long long hi = pairs * (member + 1) / team;
+    long long listed = lo;
+    for (long long q = lo; q < hi; ++q) {
+      const std::int32_t i = first[q];
+      const std::int32_t j = second[q];
+      const double rsum = radius[i] + radius[j];
+      const bool in_contact =
+          box.minimum_image(position[i] - position[j]).squaredNorm() < rsum * rsum;
+      // A contact just ended: rare, so one well-predicted branch (bitwise &, not &&, which
+      // would branch on in_contact first).
+      if ((touching[q] != 0) & !in_contact) {
         touching[q] = 0;
         xi[q].setZero();
         slot_force[slot_first[q]].setZero();
@@ -63,27 +79,51 @@ void World::compute_forces(bool update_history) {
         slot_force[slot_second[q]].setZero();
         slot_torque[slot_second[q]].setZero();
       }
-      continue;
+      touching_now[listed] = static_cast<std::int32_t>(q);
+      listed += in_contact;
     }
-    const double dist = std::sqrt(dist2);
-    ContactKinematics c;
-    c.normal = d * (1.0 / dist);
-    c.overlap = rsum - dist;
-    const double ai = radius[i] - 0.5 * c.overlap;
-    const double aj = radius[j] - 0.5 * c.overlap;
-    c.velocity = velocity[i] - velocity[j];
-    c.spin_velocity = c.normal.cross(ai * spin[i] + aj * spin[j]);
-    c.radius = equivalent_radius(radius[i], radius[j]);
-    c.mass = contact_mass(mass[i], mass[j], body[i] < 0, body[j] < 0);
-    const ContactForce f = evaluate_hertz_history(params[material[i] * nm + material[j]], c, dt,
-                                                  update_history, xi[q]);
-    touching[q] = 1;
-    const Vec3 arm = c.normal.cross(f.tangential);
-    slot_force[slot_first[q]] = f.force;
-    slot_torque[slot_first[q]] = -ai * arm;
-    slot_force[slot_second[q]] = -f.force;
-    slot_torque[slot_second[q]] = -aj * arm;
-    scalars[q] = {c.overlap, f.normal, f.tangential.squaredNorm()};
+    // Batches of touching pairs; the last one is padded by repeating its final pair.
+    detail::ContactBatch batch;
+    for (long long k = lo; k < listed; k += detail::kContactBatch) {
+      const int valid = static_cast<int>(std::min<long long>(detail::kContactBatch, listed - k));
+      for (int l = 0; l < detail::kContactBatch; ++l) {
+        const std::int32_t q = touching_now[k + std::min(l, valid - 1)];
+        const std::int32_t i = first[q];
+        const std::int32_t j = second[q];
+        const Vec3 d = box.minimum_image(position[i] - position[j]);
+        const HertzHistoryParams& p = params[material[i] * nm + material[j]];
+        for (int a = 0; a < 3; ++a) {
+          batch.d[a][l] = d[a];
+          batch.velocity[a][l] = velocity[i][a] - velocity[j][a];
+          batch.spin_i[a][l] = spin[i][a];
+          batch.spin_j[a][l] = spin[j][a];
+          batch.xi[a][l] = xi[q][a];
+        }
+        batch.radius_i[l] = radius[i];
+        batch.radius_j[l] = radius[j];
+        batch.mass[l] = contact_mass(mass[i], mass[j], body[i] < 0, body[j] < 0);
+        batch.youngs[l] = p.youngs_modulus;
+        batch.shear[l] = p.shear_modulus;
+        batch.damping[l] = p.damping_prefactor;
+        batch.friction[l] = p.friction;
+        batch.damping_ratio[l] = p.tangential_damping_ratio;
+      }
+      detail::evaluate_contact_batch(batch, dt, update_history);
+      for (int l = 0; l < valid; ++l) {
+        const std::int32_t q = touching_now[k + l];
+        const std::int32_t to_i = slot_first[q];
+        const std::int32_t to_j = slot_second[q];
+        for (int a = 0; a < 3; ++a) {
+          xi[q][a] = batch.xi[a][l];
+          slot_force[to_i][a] = batch.force[a][l];
+          slot_force[to_j][a] = -batch.force[a][l];
+          slot_torque[to_i][a] = batch.torque_i[a][l];
+          slot_torque[to_j][a] = batch.torque_j[a][l];
+        }
+        touching[q] = 1;
+        scalars[q] = {batch.overlap[l], batch.normal_force[l], batch.tangential_force2[l]};
+      }
+    }
   }
 
   const std::int32_t* const inc_begin = neighbors_.incidence_begin().data();

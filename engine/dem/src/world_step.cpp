@@ -165,6 +165,7 @@ void World::update_neighbors(bool force_rebuild) {
   slot_force_.assign(2 * pairs, Vec3::Zero());
   slot_torque_.assign(2 * pairs, Vec3::Zero());
   pair_scalars_.resize(pairs);
+  touching_pairs_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());
   if (old_pair_begin_.size() != particles_.size() + 1) return;  // first build
   const std::int32_t* begin = neighbors_.pair_begin().data();

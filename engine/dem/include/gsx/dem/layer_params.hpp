@@ -52,10 +52,10 @@ struct LayerLoad {
 // Consolidation: the top plate first descends at compression_speed (x held, y prescribed) until
 // the gouge pushes it with the full load; then it is free in y under the load until the
 // equilibrium criterion holds at `consecutive_checks` checks in a row, `check_interval` apart:
-//   kinetic energy of the gouge <= kinetic_energy_tolerance * N * sigma * d_mean^3
-//   (sigma = load / (length_x depth_z); 1e-6 is an rms grain speed of ~2.6 cm/s at 500 kPa,
-//   carried mostly by rattlers, which without gravity keep moving long after the skeleton is
-//   still), and
+//   kinetic energy of the gouge grains in contact <= kinetic_energy_tolerance * N * sigma *
+//   d_mean^3 (sigma = load / (length_x depth_z); 1e-6 is an rms grain speed of ~2.6 cm/s at
+//   500 kPa; rattlers, which without gravity may drift or spin long after the skeleton is
+//   still, are left out), and
 //   |top plate velocity| <= plate_speed_tolerance, and
 //   |normal force from the gouge - load| <= force_tolerance * load.
 struct ConsolidationParams {

@@ -34,8 +34,10 @@ struct SpherePacking {
 inline constexpr double kMaxLooseSolidFraction = 0.3;
 
 // Diameters are drawn first, in order, then each sphere is placed at the first random position
-// that overlaps none placed before. Throws std::invalid_argument naming the offending field, or
-// std::runtime_error when a sphere finds no place within max_attempts_per_sphere.
+// that overlaps none placed before; finally the spheres are ordered by position (cells of d_max,
+// y slowest, x fastest) for memory locality in the force loops. Throws std::invalid_argument naming
+// the offending field, or std::runtime_error when a sphere finds no place within
+// max_attempts_per_sphere.
 SpherePacking generate_packing(const PackingParams& params);
 
 // Expected volume of one sphere whose diameter is uniform in [d_min, d_max]: pi/6 E[d^3].

@@ -137,6 +137,7 @@ class World {
   std::vector<Vec3> slot_force_;
   std::vector<Vec3> slot_torque_;
   std::vector<ContactScalars> pair_scalars_;
+  std::vector<std::int32_t> touching_pairs_;  // scratch of compute_forces: pairs in contact
   // The previous list's history, kept across a rebuild to hand it over by (i, j).
   std::vector<std::int32_t> old_second_, old_pair_begin_;
   std::vector<Vec3> old_xi_;
