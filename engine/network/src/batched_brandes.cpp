@@ -92,13 +92,11 @@ bool BatchedBrandes::forward_push() {
   LaneInts* dist = dist_.data();
   LaneDoubles* sigma = sigma_.data();
   LaneMask* reached = reached_.data();
-  std::uint32_t* stamp = stamp_.data();
   std::uint32_t* nodes = level_nodes_.data();
   const LaneDoubles zero{};
   const LaneInts unreached = LaneInts{} + kUnreached;
   bool exact = true;
   for (std::int64_t d = 0; level_begin_[d] < level_begin_[d + 1]; ++d) {
-    const std::uint32_t now = next_stamp();
     const std::size_t level_end = level_size_;
     std::size_t size = level_size_;
     for (std::size_t k = level_begin_[d]; k < level_end; ++k) {
@@ -114,13 +112,13 @@ bool BatchedBrandes::forward_push() {
         // is 0 where unreached).
         sigma[w] += dw > d ? sv : zero;
         dist[w] = dw < step ? dw : step;
-        // Branch-free append: whether w is new at this level is unpredictable.
+        // Branch-free append: whether w is new at this level is unpredictable. w is listed
+        // already if some lane reached it at d+1 before this edge (dw, read above).
         const LaneMask fresh = at_d_bits & ~reached[w];
         reached[w] |= fresh;
-        const bool add = (fresh != 0) & (stamp[w] != now);
+        const bool listed = bits(dw == d + 1) != 0;
         nodes[size] = w;
-        size += add;
-        stamp[w] = add ? now : stamp[w];
+        size += (fresh != 0) & !listed;
       }
     }
     level_size_ = size;

@@ -54,7 +54,7 @@ class BatchedBrandes {
   std::vector<LaneDoubles> sigma_;    // shortest-path counts; 0 where not reached
   std::vector<LaneMask> reached_;     // lanes whose distance is known, as bits
   std::vector<LaneDoubles> coef_;     // (1 + delta) / sigma, filled by the backward sweep
-  std::vector<std::uint32_t> stamp_;  // de-duplication of nodes added to a level
+  std::vector<std::uint32_t> stamp_;  // de-duplication of nodes added to a level (pull)
   std::uint32_t stamp_now_ = 0;
   // Nodes with at least one lane at each level; level d is [level_begin_[d], level_begin_[d+1]).
   // Sized for the worst case (every node at kLanes levels), so appends need no checks.
