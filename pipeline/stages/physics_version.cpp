@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 
 #include <gsx/dem/checkpoint_file.hpp>
+#include <gsx/dem/physics_version.hpp>
 
 namespace gsx::stages {
 
-// engine/dem has no physics version of its own yet; its checkpoint format version and gsx's
-// version stand in for it (a release that changes results bumps GSX_VERSION).
+// The engine's physics version and its checkpoint format (a stage's checkpoints from another
+// format cannot be continued). gsx's own version is left out: a release that changes no result
+// must not recompute finished sweeps.
 std::string physics_version() {
-  return fmt::format("gsx-{}+dem-checkpoint-{}", GSX_VERSION, gsx::dem::kCheckpointFormatVersion);
+  return fmt::format("dem-physics-{}+checkpoint-{}", gsx::dem::kPhysicsVersion,
+                     gsx::dem::kCheckpointFormatVersion);
 }
 
 }  // namespace gsx::stages
