@@ -62,8 +62,7 @@ double skeleton_kinetic_energy(const detail::LayerState& s) {
   double energy = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!touching[i]) continue;
-    energy += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
-                     p.inertia[i] * p.angular_velocity[i].squaredNorm());
+    energy += detail::grain_kinetic_energy(p, i);
   }
   return energy;
 }

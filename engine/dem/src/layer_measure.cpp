@@ -56,8 +56,7 @@ LayerSample measure_sample(const LayerState& s) {
   row.coordination = 2.0 * static_cast<double>(gouge_contacts) / static_cast<double>(n);
   double energy = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    energy += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
-                     p.inertia[i] * p.angular_velocity[i].squaredNorm());
+    energy += grain_kinetic_energy(p, i);
   }
   row.kinetic_energy = energy;
   const double drive_speed = s.phase == LayerPhase::kShearing ? s.shear.velocity : 0;

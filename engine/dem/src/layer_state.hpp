@@ -13,6 +13,12 @@ namespace gsx::dem::detail {
 inline constexpr int kBottomPlate = 0;
 inline constexpr int kTopPlate = 1;
 
+// Translational + rotational kinetic energy of particle i.
+inline double grain_kinetic_energy(const Particles& p, std::size_t i) {
+  return 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
+                p.inertia[i] * p.angular_velocity[i].squaredNorm());
+}
+
 struct LayerState {
   LayerSpec spec;
   LayerLoad load;
