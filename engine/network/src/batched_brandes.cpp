@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace gsx::network::detail {
 namespace {
 
-constexpr std::int64_t kUnreached = std::numeric_limits<std::int64_t>::max();
+constexpr std::int32_t kUnreached = std::numeric_limits<std::int32_t>::max();
 constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
 
 }  // namespace
@@ -19,19 +20,30 @@ BatchedBrandes::BatchedBrandes(const TraversalGraph& graph)
     : graph_(graph),
       dist_(graph.node_count()),
       sigma_(graph.node_count()),
-      reached_(graph.node_count(), 0),
+      incoming_(graph.node_count()),
       coef_(graph.node_count()),
+      level_coef_(graph.node_count()),
       stamp_(graph.node_count(), 0),
       level_nodes_(graph.node_count() * kLanes + 1) {
-  for (auto& d : dist_) d = LaneInts{} + kUnreached;
+  for (auto& d : dist_) d = LaneDists{} + kUnreached;
   for (auto& s : sigma_) s = LaneDoubles{};
+  for (auto& s : incoming_) s = LaneDoubles{};
   for (auto& c : coef_) c = LaneDoubles{};
 }
 
-BatchedBrandes::LaneMask BatchedBrandes::bits(const LaneInts& mask) {
-  LaneMask m = 0;
-  for (int l = 0; l < kLanes; ++l) m |= LaneMask{mask[l] != 0} << l;
-  return m;
+bool BatchedBrandes::any(const LaneDists& mask) {
+  // Viewed as 64-bit words the OR lowers to a few vector instructions, not one test per lane.
+  std::uint64_t words[sizeof(LaneDists) / 8];
+  std::memcpy(words, &mask, sizeof(LaneDists));
+  std::uint64_t all = 0;
+  for (std::uint64_t w : words) all |= w;
+  return all != 0;
+}
+
+std::int64_t BatchedBrandes::count(const LaneDists& mask) {
+  std::int64_t n = 0;
+  for (int l = 0; l < kLanes; ++l) n -= mask[l];  // a true lane is -1
+  return n;
 }
 
 void BatchedBrandes::run(std::span<const std::uint32_t> sources, std::int64_t sign,
@@ -64,65 +76,63 @@ void BatchedBrandes::start(std::span<const std::uint32_t> sources) {
   for (std::size_t l = 0; l < sources.size(); ++l) {
     dist_[sources[l]][l] = 0;
     sigma_[sources[l]][l] = 1.0;
-    reached_[sources[l]] |= LaneMask{1} << l;
     level_nodes_[level_size_++] = sources[l];
   }
   level_begin_.push_back(level_size_);
 }
 
 // Closes level d+1 (nodes from level_end on): counts its pairs; false if a count is inexact.
-bool BatchedBrandes::end_level(std::size_t level_end, std::int64_t d) {
-  LaneInts inexact{};
-  std::int64_t reached = 0;
+bool BatchedBrandes::end_level(std::size_t level_end, std::int32_t d, bool settle_incoming) {
+  LaneWide inexact{};
+  LaneDists reached{};
   for (std::size_t k = level_end; k < level_size_; ++k) {
     const std::uint32_t w = level_nodes_[k];
-    const LaneInts here = dist_[w] == d + 1;
-    inexact |= here & (sigma_[w] >= kExactIntegers);
-    reached += std::popcount(bits(here));
+    const LaneDists here = dist_[w] == d + 1;
+    if (settle_incoming) sigma_[w] = wide(here) ? incoming_[w] : sigma_[w];
+    inexact |= wide(here) & (sigma_[w] >= kExactIntegers);
+    reached -= here;  // a true lane is -1
   }
-  pairs_ += reached;
-  path_sum_ += (d + 1) * reached;
+  const std::int64_t count_here = -count(reached);
+  pairs_ += count_here;
+  path_sum_ += (d + 1) * count_here;
   level_begin_.push_back(level_size_);
-  return bits(inexact) == 0;
+  LaneDists inexact_lanes = __builtin_convertvector(inexact, LaneDists);
+  return !any(inexact_lanes);
 }
 
 bool BatchedBrandes::forward_push() {
   const std::uint32_t* offsets = graph_.offsets.data();
   const std::uint32_t* targets = graph_.targets.data();
-  LaneInts* dist = dist_.data();
-  LaneDoubles* sigma = sigma_.data();
-  LaneMask* reached = reached_.data();
+  LaneDists* dist = dist_.data();
+  const LaneDoubles* sigma = sigma_.data();
+  LaneDoubles* incoming = incoming_.data();
   std::uint32_t* nodes = level_nodes_.data();
   const LaneDoubles zero{};
-  const LaneInts unreached = LaneInts{} + kUnreached;
+  const LaneDists unreached = LaneDists{} + kUnreached;
   bool exact = true;
-  for (std::int64_t d = 0; level_begin_[d] < level_begin_[d + 1]; ++d) {
+  for (std::int32_t d = 0; level_begin_[d] < level_begin_[d + 1]; ++d) {
     const std::size_t level_end = level_size_;
     std::size_t size = level_size_;
     for (std::size_t k = level_begin_[d]; k < level_end; ++k) {
       const std::uint32_t v = nodes[k];
-      const LaneInts at_d = dist[v] == d;
-      const LaneMask at_d_bits = bits(at_d);
-      const LaneDoubles sv = at_d ? sigma[v] : zero;
-      const LaneInts step = at_d ? d + 1 : unreached;
+      const LaneDists at_d = dist[v] == d;
+      const LaneDoubles sv = wide(at_d) ? sigma[v] : zero;
+      const LaneDists step = at_d ? d + 1 : unreached;
       for (std::uint32_t e = offsets[v]; e < offsets[v + 1]; ++e) {
         const std::uint32_t w = targets[e];
-        const LaneInts dw = dist[w];
-        // Lanes where w is unreached or at d+1 gain v's paths (sv is 0 off level d, and sigma
-        // is 0 where unreached).
-        sigma[w] += dw > d ? sv : zero;
+        const LaneDists dw = dist[w];
+        // Unmasked: lanes where w is unreached or at d+1 gain v's paths; in lanes where w is
+        // at d-1 or d it adds to a value already read (incoming_), and sv is 0 off level d.
+        incoming[w] += sv;
         dist[w] = dw < step ? dw : step;
-        // Branch-free append: whether w is new at this level is unpredictable. w is listed
-        // already if some lane reached it at d+1 before this edge (dw, read above).
-        const LaneMask fresh = at_d_bits & ~reached[w];
-        reached[w] |= fresh;
-        const bool listed = bits(dw == d + 1) != 0;
+        // Branch-free append: whether w is new at this level is unpredictable. w joins the list
+        // when this edge first gives it a lane at d+1 (before it, dw had none).
         nodes[size] = w;
-        size += (fresh != 0) & !listed;
+        size += any(step < dw) & !any(dw == d + 1);
       }
     }
     level_size_ = size;
-    exact = end_level(level_end, d) && exact;
+    exact = end_level(level_end, d, true) && exact;
   }
   return exact;
 }
@@ -131,7 +141,7 @@ void BatchedBrandes::forward_pull() {
   const std::uint32_t* offsets = graph_.offsets.data();
   const std::uint32_t* targets = graph_.targets.data();
   const LaneDoubles zero{};
-  for (std::int64_t d = 0; level_begin_[d] < level_begin_[d + 1]; ++d) {
+  for (std::int32_t d = 0; level_begin_[d] < level_begin_[d + 1]; ++d) {
     const std::uint32_t now = next_stamp();
     const std::size_t level_end = level_size_;
     // Every neighbour of the level is a candidate; it joins level d+1 if some lane reaches it.
@@ -143,55 +153,60 @@ void BatchedBrandes::forward_pull() {
         stamp_[w] = now;
         LaneDoubles s{};
         for (std::uint32_t f = offsets[w]; f < offsets[w + 1]; ++f)
-          s += dist_[targets[f]] == d ? sigma_[targets[f]] : zero;
-        const LaneInts take = (dist_[w] == kUnreached) & (s > 0.0);
+          s += wide(dist_[targets[f]] == d) ? sigma_[targets[f]] : zero;
+        const LaneDists take =
+            (dist_[w] == kUnreached) & __builtin_convertvector(s > 0.0, LaneDists);
         dist_[w] = take ? d + 1 : dist_[w];
-        sigma_[w] = take ? s : sigma_[w];
-        reached_[w] |= bits(take);
-        if (bits(take) != 0) level_nodes_[level_size_++] = w;
+        sigma_[w] = wide(take) ? s : sigma_[w];
+        if (any(take)) level_nodes_[level_size_++] = w;
       }
     }
-    end_level(level_end, d);
+    end_level(level_end, d, false);
   }
 }
 
 void BatchedBrandes::backward(FixedPointTotals& totals, std::int64_t sign) {
   const std::uint32_t* offsets = graph_.offsets.data();
   const std::uint32_t* targets = graph_.targets.data();
-  const LaneInts* dist = dist_.data();
+  const LaneDists* dist = dist_.data();
   const LaneDoubles* sigma = sigma_.data();
   LaneDoubles* coef = coef_.data();
+  LaneDoubles* level_coef = level_coef_.data();
   const double scale = std::ldexp(1.0, totals.scale_bits);
   const LaneDoubles zero{};
   const LaneDoubles one = zero + 1.0;
-  const auto levels = static_cast<std::int64_t>(level_begin_.size() - 2);
+  const auto levels = static_cast<std::int32_t>(level_begin_.size() - 2);
   // Sources (level 0) are not between anything: stop at level 1.
-  for (std::int64_t d = levels - 1; d >= 1; --d) {
-    for (std::size_t k = level_begin_[d]; k < level_begin_[d + 1]; ++k) {
+  for (std::int32_t d = levels - 1; d >= 1; --d) {
+    const std::size_t begin = level_begin_[d];
+    const std::size_t end = level_begin_[d + 1];
+    for (std::size_t k = begin; k < end; ++k) {
       const std::uint32_t v = level_nodes_[k];
-      // acc = sum over successors w of (1 + delta_w) / sigma_w; delta_v = sigma_v * acc.
+      // acc = sum over successors w of (1 + delta_w) / sigma_w; delta_v = sigma_v * acc. In a
+      // lane where v is at d its neighbours are at d-1, d or d+1, and only those at d+1 have a
+      // coefficient yet; the other lanes of acc are not used.
       LaneDoubles acc{};
-      for (std::uint32_t e = offsets[v]; e < offsets[v + 1]; ++e)
-        acc += dist[targets[e]] == d + 1 ? coef[targets[e]] : zero;
-      const LaneInts here = dist[v] == d;
+      for (std::uint32_t e = offsets[v]; e < offsets[v + 1]; ++e) acc += coef[targets[e]];
+      const LaneWide here = wide(dist[v] == d);
       const LaneDoubles sig = here ? sigma[v] : one;
-      coef[v] = here ? one / sig + acc : coef[v];
+      level_coef[k - begin] = here ? one / sig + acc : coef[v];
       // Rounded once, to the fixed binary point (fixed_point_totals.hpp).
-      const LaneInts fixed =
-          here ? __builtin_convertvector(sig * acc * scale + 0.5, LaneInts) : LaneInts{};
+      const LaneWide fixed =
+          here ? __builtin_convertvector(sig * acc * scale + 0.5, LaneWide) : LaneWide{};
       Int128 sum = 0;
       for (int l = 0; l < kLanes; ++l) sum += fixed[l];
       totals.dependency[v] += sign * sum;
     }
+    for (std::size_t k = begin; k < end; ++k) coef[level_nodes_[k]] = level_coef[k - begin];
   }
 }
 
 void BatchedBrandes::reset() {
   for (std::size_t k = 0; k < level_size_; ++k) {
     const std::uint32_t v = level_nodes_[k];
-    dist_[v] = LaneInts{} + kUnreached;
-    sigma_[v] = LaneDoubles{};
-    reached_[v] = 0;
+    dist_[v] = LaneDists{} + kUnreached;
+    incoming_[v] = LaneDoubles{};
+    coef_[v] = LaneDoubles{};
   }
 }
 

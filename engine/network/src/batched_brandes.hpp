@@ -2,9 +2,10 @@
 // Brandes' algorithm (Brandes 2001) run for kLanes sources at once: one level-synchronous
 // breadth-first sweep carries kLanes independent lanes (distance, path count, dependency) per
 // node, so each adjacency list is read once per batch instead of once per source and the lane
-// arithmetic vectorises. Both sweeps PULL: a node sums over its neighbours in adjacency order,
-// masked by level, so every lane's floating-point operations are the same as if its source ran
-// alone; a source's contribution therefore depends only on the graph and the source.
+// arithmetic vectorises. The backward sweep pulls: a node sums over its neighbours in adjacency
+// order, so every lane's floating-point operations are the same as if its source ran alone; a
+// source's contribution therefore depends only on the graph and the source. The forward sweep
+// pushes, which is order-independent only while path counts are exact integers (see below).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -15,10 +16,11 @@
 
 namespace gsx::network::detail {
 
-// Measured on the 7996-node fixture (CPU time per source, AVX-512 host): 4 lanes beat 8 by
-// 10-20 % and beat 2; over 8 lanes a node sits at ~3.3 different levels, so wider batches
-// mostly carry idle lanes, and more memory per node.
-inline constexpr int kLanes = 4;
+// Measured on the 7996-node fixture (one thread, AVX-512 host, runs in a row): 8 lanes 1.13 s, 4
+// lanes 1.81 s, 16 lanes 6.5 s (16 doubles exceed one 64-byte register and the lane loops stop
+// vectorising). Over 8 lanes a node sits at ~3.3 different levels, so wider batches mostly carry
+// idle lanes.
+inline constexpr int kLanes = 8;
 
 class BatchedBrandes {
  public:
@@ -30,12 +32,15 @@ class BatchedBrandes {
 
  private:
   // GCC/Clang vector types: one value per lane, lowered to AVX-512, AVX2 or SSE2 as available.
-  // Distances are 64-bit so that comparisons give masks of the width of the doubles.
-  typedef std::int64_t LaneInts __attribute__((vector_size(8 * kLanes)));
+  // Distances are 32-bit, half the memory traffic of 64-bit ones; their comparison masks are
+  // widened to the doubles' width (wide()) where they select path counts.
+  typedef std::int32_t LaneDists __attribute__((vector_size(4 * kLanes)));
+  typedef std::int64_t LaneWide __attribute__((vector_size(8 * kLanes)));
   typedef double LaneDoubles __attribute__((vector_size(8 * kLanes)));
-  using LaneMask = std::uint32_t;
   // By reference: a 64-byte vector passed by value has a different ABI with and without AVX-512.
-  static LaneMask bits(const LaneInts& mask);
+  static LaneWide wide(const LaneDists& mask) { return __builtin_convertvector(mask, LaneWide); }
+  static bool any(const LaneDists& mask);
+  static std::int64_t count(const LaneDists& mask);
 
   void start(std::span<const std::uint32_t> sources);
   // Forward sweeps: both fill dist_, sigma_ and the level lists. Push adds path counts in the
@@ -44,17 +49,23 @@ class BatchedBrandes {
   // false otherwise. Pull sums in adjacency order and is always deterministic.
   bool forward_push();
   void forward_pull();
-  bool end_level(std::size_t level_end, std::int64_t d);
+  // settle_incoming: the push sweep's path counts are in incoming_ and move to sigma_ here.
+  bool end_level(std::size_t level_end, std::int32_t d, bool settle_incoming);
   void backward(FixedPointTotals& totals, std::int64_t sign);
   void reset();
   std::uint32_t next_stamp();
 
   const TraversalGraph& graph_;
-  std::vector<LaneInts> dist_;        // hops from each lane's source; kUnreached if not reached
-  std::vector<LaneDoubles> sigma_;    // shortest-path counts; 0 where not reached
-  std::vector<LaneMask> reached_;     // lanes whose distance is known, as bits
-  std::vector<LaneDoubles> coef_;     // (1 + delta) / sigma, filled by the backward sweep
-  std::vector<std::uint32_t> stamp_;  // de-duplication of nodes added to a level (pull)
+  std::vector<LaneDists> dist_;     // hops from each lane's source; kUnreached if not reached
+  std::vector<LaneDoubles> sigma_;  // shortest-path counts; read only where reached
+  // Path counts arriving from the level above, added to every lane unmasked (push). A lane of a
+  // node is read once, when it joins a level; what arrives in it later is never read.
+  std::vector<LaneDoubles> incoming_;
+  // (1 + delta) / sigma, filled by the backward sweep one level at a time, 0 in lanes below the
+  // level being swept: so a node sums its neighbours' coefficients without a level test.
+  std::vector<LaneDoubles> coef_;
+  std::vector<LaneDoubles> level_coef_;  // the level's new coefficients, until it is done
+  std::vector<std::uint32_t> stamp_;     // de-duplication of nodes added to a level (pull)
   std::uint32_t stamp_now_ = 0;
   // Nodes with at least one lane at each level; level d is [level_begin_[d], level_begin_[d+1]).
   // Sized for the worst case (every node at kLanes levels), so appends need no checks.
