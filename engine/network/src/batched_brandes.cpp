@@ -2,6 +2,10 @@
 
 #include <omp.h>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -32,12 +36,19 @@ BatchedBrandes::BatchedBrandes(const TraversalGraph& graph)
 }
 
 bool BatchedBrandes::any(const LaneDists& mask) {
-  // Viewed as 64-bit words the OR lowers to a few vector instructions, not one test per lane.
+#if defined(__AVX__)
+  // One vptest: the portable OR below compiles to a chain of lane extractions.
+  static_assert(sizeof(LaneDists) == sizeof(__m256i));
+  __m256i m;
+  std::memcpy(&m, &mask, sizeof m);
+  return _mm256_testz_si256(m, m) == 0;
+#else
   std::uint64_t words[sizeof(LaneDists) / 8];
   std::memcpy(words, &mask, sizeof(LaneDists));
   std::uint64_t all = 0;
   for (std::uint64_t w : words) all |= w;
   return all != 0;
+#endif
 }
 
 std::int64_t BatchedBrandes::count(const LaneDists& mask) {
@@ -195,7 +206,7 @@ void BatchedBrandes::backward(FixedPointTotals& totals, std::int64_t sign) {
           here ? __builtin_convertvector(sig * acc * scale + 0.5, LaneWide) : LaneWide{};
       Int128 sum = 0;
       for (int l = 0; l < kLanes; ++l) sum += fixed[l];
-      totals.dependency[v] += sign * sum;
+      totals.dependency[v] += sign > 0 ? sum : -sum;
     }
     for (std::size_t k = begin; k < end; ++k) coef[level_nodes_[k]] = level_coef[k - begin];
   }

@@ -26,8 +26,8 @@ class BatchedBrandes {
  public:
   explicit BatchedBrandes(const TraversalGraph& graph);
 
-  // Adds sign times the dependencies and path lengths of up to kLanes distinct sources
-  // (internal ids) to totals, which are indexed by internal id.
+  // Adds (sign +1) or subtracts (sign -1) the dependencies and path lengths of up to kLanes
+  // distinct sources (internal ids) to totals, which are indexed by internal id.
   void run(std::span<const std::uint32_t> sources, std::int64_t sign, FixedPointTotals& totals);
 
  private:
@@ -76,8 +76,10 @@ class BatchedBrandes {
   std::int64_t pairs_ = 0;
 };
 
-// Sum of sign * contribution over the given sources (internal ids, best in increasing order so
-// batches are compact), in parallel batches; the result is indexed by ORIGINAL node id.
+// Sum (sign +1) or difference (sign -1) of the contributions of the given distinct sources
+// (internal ids, best in increasing order: consecutive ids of the breadth-first numbering are
+// near each other, so a batch's lanes share levels), in parallel batches; the result is indexed
+// by ORIGINAL node id.
 FixedPointTotals sum_sources(const TraversalGraph& graph, std::span<const std::uint32_t> sources,
                              std::int64_t sign, int threads);
 
