@@ -204,7 +204,7 @@ void BatchedBrandes::backward(FixedPointTotals& totals, std::int64_t sign) {
       // Rounded once, to the fixed binary point (fixed_point_totals.hpp).
       const LaneWide fixed =
           here ? __builtin_convertvector(sig * acc * scale + 0.5, LaneWide) : LaneWide{};
-      Int128 sum = 0;
+      std::int64_t sum = 0;  // below kLanes * 2^59 (fixed_point_totals.hpp)
       for (int l = 0; l < kLanes; ++l) sum += fixed[l];
       totals.dependency[v] += sign > 0 ? sum : -sum;
     }

@@ -21,6 +21,7 @@ namespace gsx::network::detail {
 // vectorising). Over 8 lanes a node sits at ~3.3 different levels, so wider batches mostly carry
 // idle lanes.
 inline constexpr int kLanes = 8;
+static_assert(kLanes <= 8, "fixed_point_totals.hpp sums a batch's lanes in an int64");
 
 class BatchedBrandes {
  public:

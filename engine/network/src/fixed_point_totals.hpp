@@ -1,8 +1,9 @@
 #pragma once
 // Betweenness sums in fixed point. Each source's dependency delta_s(v) <= N - 2 is rounded once
-// to an int64 at 2^scale_bits (scale_bits = 62 - bit_width(N), so it cannot overflow) and added
-// to a 128-bit total. Integer sums are associative: any thread count, any source order, and
-// subtracting a source's old contribution before adding its new one all give the same bits.
+// to an int64 at 2^scale_bits (scale_bits = 59 - bit_width(N): below 2^59, so that the 8 sources
+// of a batch sum in an int64 too) and added to a 128-bit total. Integer sums are associative: any
+// thread count, any source order, and subtracting a source's old contribution before adding its new
+// one all give the same bits.
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -13,7 +14,7 @@ namespace gsx::network::detail {
 __extension__ typedef __int128 Int128;
 
 inline int scale_bits_for(std::size_t node_count) {
-  return 62 - static_cast<int>(std::bit_width(node_count));
+  return 59 - static_cast<int>(std::bit_width(node_count));
 }
 
 struct FixedPointTotals {
