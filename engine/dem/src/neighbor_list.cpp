@@ -129,36 +129,6 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
               static_cast<std::int32_t>(i));
   }
 
-  // Incidences by ascending partner id: first the pairs (a, i) with a < i, in ascending a
-  // (pairs are sorted by first), then the pairs (i, b), in ascending b.
-  count_.assign(n, 0);
-  for (std::size_t p = 0; p < pairs; ++p) ++count_[second_[p]];
-  incidence_begin_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    incidence_begin_[i + 1] =
-        incidence_begin_[i] + count_[i] + (pair_begin_[i + 1] - pair_begin_[i]);
-  }
-  incidence_.resize(2 * pairs);
-  incidence_partner_.resize(2 * pairs);
-  slot_of_first_.resize(pairs);
-  slot_of_second_.resize(pairs);
-  std::fill(count_.begin(), count_.end(), 0);
-  for (std::size_t p = 0; p < pairs; ++p) {
-    const std::int32_t j = second_[p];
-    const std::int32_t slot = incidence_begin_[j] + count_[j]++;
-    incidence_[slot] = static_cast<std::int32_t>(p);
-    incidence_partner_[slot] = first_[p];
-    slot_of_second_[p] = slot;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t slot = incidence_begin_[i] + count_[i];
-    for (std::int32_t p = pair_begin_[i]; p < pair_begin_[i + 1]; ++p, ++slot) {
-      incidence_[slot] = p;
-      incidence_partner_[slot] = second_[p];
-      slot_of_first_[p] = slot;
-    }
-  }
-
   position_at_build_ = particles.position;
   ++builds_;
 }

@@ -1,7 +1,7 @@
-// Contact forces: one pass over the pairs of the neighbour list into a per-pair array, then one
-// pass over the particles that gathers each particle's contacts in ascending partner id, adds
-// its wall contacts (in wall order) and gravity. Both passes are parallel and the result does
-// not depend on the thread count or on the list (pairs out of contact contribute nothing).
+// Contact forces: each thread evaluates the touching pairs of its block of particles into
+// per-pair arrays, then sums its particles' contacts in ascending partner id and adds their wall
+// contacts (in wall order) and gravity. The result does not depend on the thread count or on the
+// list (pairs out of contact contribute nothing).
 #include <omp.h>
 
 #include <algorithm>
@@ -23,6 +23,24 @@ inline double contact_mass(double mi, double mj, bool i_free, bool j_free) {
 
 }  // namespace
 
+void World::list_incoming_pairs(int team) {
+  // Thread t owns particles [n t / team, n (t + 1) / team) and the pairs whose first particle it
+  // owns; a pair whose second particle another thread owns is "incoming" there.
+  const long long n = static_cast<long long>(particles_.size());
+  std::vector<std::int32_t> owner(particles_.size());
+  for (int t = 0; t < team; ++t) {
+    for (long long k = n * t / team; k < n * (t + 1) / team; ++k) owner[k] = t;
+  }
+  incoming_pairs_.assign(static_cast<std::size_t>(team), {});
+  const std::int32_t* const first = neighbors_.first().data();
+  const std::int32_t* const second = neighbors_.second().data();
+  for (std::size_t q = 0; q < neighbors_.pair_count(); ++q) {
+    const std::int32_t to = owner[second[q]];
+    if (to != owner[first[q]]) incoming_pairs_[to].push_back(static_cast<std::int32_t>(q));
+  }
+  incoming_team_ = team;
+}
+
 void World::compute_forces(bool update_history) {
   // Raw pointers, hoisted: the byte stores to the touching flags could otherwise alias the
   // vectors' own pointers and force reloads in the inner loops.
@@ -32,7 +50,7 @@ void World::compute_forces(bool update_history) {
   const int nm = materials_.size();
   const std::int32_t* const first = neighbors_.first().data();
   const std::int32_t* const second = neighbors_.second().data();
-  const long long pairs = static_cast<long long>(neighbors_.pair_count());
+  const std::int32_t* const pair_begin = neighbors_.pair_begin().data();
   const Vec3* const position = particles_.position.data();
   const Vec3* const velocity = particles_.velocity.data();
   const Vec3* const spin = particles_.angular_velocity.data();
@@ -44,24 +62,37 @@ void World::compute_forces(bool update_history) {
   const HertzHistoryParams* const wall_params = wall_params_.data();
   Vec3* const xi = pair_xi_.data();
   std::uint8_t* const touching = pair_touching_.data();
-  const std::int32_t* const slot_first = neighbors_.slot_of_first().data();
-  const std::int32_t* const slot_second = neighbors_.slot_of_second().data();
-  Vec3* const slot_force = slot_force_.data();
-  Vec3* const slot_torque = slot_torque_.data();
+  Vec3* const pair_force = pair_force_.data();
+  Vec3* const pair_torque_i = pair_torque_i_.data();
+  Vec3* const pair_torque_j = pair_torque_j_.data();
   ContactScalars* const scalars = pair_scalars_.data();
+  std::int32_t* const touching_now = touching_pairs_.data();
+  const long long n = static_cast<long long>(particles_.size());
+  const std::size_t nw = walls_.size();
+  const Wall* const walls = walls_.data();
+  Vec3* const wall_xi = wall_xi_.data();
+  std::uint8_t* const wall_touching = wall_touching_.data();
+  ContactScalars* const wall_scalars = wall_scalars_.data();
+  Vec3* const wall_force = wall_force_.data();
+  Vec3* const force_out = particles_.force.data();
+  Vec3* const torque_out = particles_.torque.data();
+  Vec3* const from_free_out = force_from_free_.data();
   const bool parallel = particles_.size() >= 512;
 
-  std::int32_t* const touching_now = touching_pairs_.data();
-
-  // Each thread takes one contiguous block of pairs: first it lists the pairs in contact (a
-  // branch-free append, since which pairs of the list touch is unpredictable), then evaluates
-  // only those, in vectorised batches (contact_batch.hpp).
 #pragma omp parallel num_threads(threads_) if (parallel)
   {
-    const long long team = omp_get_num_threads();
-    const long long member = omp_get_thread_num();
-    const long long lo = pairs * member / team;
-    const long long hi = pairs * (member + 1) / team;
+    const int team = omp_get_num_threads();
+    const int member = omp_get_thread_num();
+#pragma omp single
+    if (incoming_team_ != team) list_incoming_pairs(team);
+    // This thread's particles, and the pairs whose first particle is one of them.
+    const long long a = n * member / team;
+    const long long b = n * (member + 1) / team;
+    const long long lo = pair_begin[a];
+    const long long hi = pair_begin[b];
+
+    // 1. List the pairs in contact without a branch per pair (which pairs of the list touch is
+    // unpredictable), then evaluate only those, in vectorised batches (contact_batch.hpp).
     long long listed = lo;
     for (long long q = lo; q < hi; ++q) {
       const std::int32_t i = first[q];
@@ -74,10 +105,6 @@ void World::compute_forces(bool update_history) {
       if ((touching[q] != 0) & !in_contact) {
         touching[q] = 0;
         xi[q].setZero();
-        slot_force[slot_first[q]].setZero();
-        slot_torque[slot_first[q]].setZero();
-        slot_force[slot_second[q]].setZero();
-        slot_torque[slot_second[q]].setZero();
       }
       touching_now[listed] = static_cast<std::int32_t>(q);
       listed += in_contact;
@@ -92,12 +119,12 @@ void World::compute_forces(bool update_history) {
         const std::int32_t j = second[q];
         const Vec3 d = box.minimum_image(position[i] - position[j]);
         const HertzHistoryParams& p = params[material[i] * nm + material[j]];
-        for (int a = 0; a < 3; ++a) {
-          batch.d[a][l] = d[a];
-          batch.velocity[a][l] = velocity[i][a] - velocity[j][a];
-          batch.spin_i[a][l] = spin[i][a];
-          batch.spin_j[a][l] = spin[j][a];
-          batch.xi[a][l] = xi[q][a];
+        for (int c = 0; c < 3; ++c) {
+          batch.d[c][l] = d[c];
+          batch.velocity[c][l] = velocity[i][c] - velocity[j][c];
+          batch.spin_i[c][l] = spin[i][c];
+          batch.spin_j[c][l] = spin[j][c];
+          batch.xi[c][l] = xi[q][c];
         }
         batch.radius_i[l] = radius[i];
         batch.radius_j[l] = radius[j];
@@ -111,81 +138,84 @@ void World::compute_forces(bool update_history) {
       detail::evaluate_contact_batch(batch, dt, update_history);
       for (int l = 0; l < valid; ++l) {
         const std::int32_t q = touching_now[k + l];
-        const std::int32_t to_i = slot_first[q];
-        const std::int32_t to_j = slot_second[q];
-        for (int a = 0; a < 3; ++a) {
-          xi[q][a] = batch.xi[a][l];
-          slot_force[to_i][a] = batch.force[a][l];
-          slot_force[to_j][a] = -batch.force[a][l];
-          slot_torque[to_i][a] = batch.torque_i[a][l];
-          slot_torque[to_j][a] = batch.torque_j[a][l];
+        for (int c = 0; c < 3; ++c) {
+          xi[q][c] = batch.xi[c][l];
+          pair_force[q][c] = batch.force[c][l];
+          pair_torque_i[q][c] = batch.torque_i[c][l];
+          pair_torque_j[q][c] = batch.torque_j[c][l];
         }
         touching[q] = 1;
         scalars[q] = {batch.overlap[l], batch.normal_force[l], batch.tangential_force2[l]};
       }
     }
-  }
+#pragma omp barrier
 
-  const std::int32_t* const inc_begin = neighbors_.incidence_begin().data();
-  const std::int32_t* const partner = neighbors_.incidence_partner().data();
-  const long long n = static_cast<long long>(particles_.size());
-  const std::size_t nw = walls_.size();
-  const Wall* const walls = walls_.data();
-  Vec3* const wall_xi = wall_xi_.data();
-  std::uint8_t* const wall_touching = wall_touching_.data();
-  ContactScalars* const wall_scalars = wall_scalars_.data();
-  Vec3* const wall_force = wall_force_.data();
-  Vec3* const force_out = particles_.force.data();
-  Vec3* const torque_out = particles_.torque.data();
-  Vec3* const from_free_out = force_from_free_.data();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel)
-  for (long long i = 0; i < n; ++i) {
-    Vec3 force = Vec3::Zero();
-    Vec3 torque = Vec3::Zero();
-    Vec3 from_free = Vec3::Zero();
-    const bool member = body[i] >= 0;
-    // Contiguous slots in ascending partner id; slots of pairs out of contact hold +0, which
-    // leaves the sums' bits unchanged (they start at +0 and never become -0).
-    for (std::int32_t s = inc_begin[i]; s < inc_begin[i + 1]; ++s) {
-      force += slot_force[s];
-      torque += slot_torque[s];
+    // 2. Sum each of this thread's particles' contacts in ascending partner id, which makes the
+    // bits independent of the thread count: first the incoming pairs (partners owned by earlier
+    // threads, ascending), then this thread's touching pairs in list order, which for a particle
+    // k runs through the pairs (a, k) by ascending a before the pairs (k, b) by ascending b. A
+    // pair's force on j is minus its force on i.
+    for (long long k = a; k < b; ++k) {
+      force_out[k].setZero();
+      torque_out[k].setZero();
+      from_free_out[k].setZero();
     }
-    if (member) {
-      for (std::int32_t s = inc_begin[i]; s < inc_begin[i + 1]; ++s) {
-        if (body[partner[s]] < 0) from_free += slot_force[s];
-      }
+    for (const std::int32_t q : incoming_pairs_[static_cast<std::size_t>(member)]) {
+      if (!touching[q]) continue;
+      const std::int32_t i = first[q];
+      const std::int32_t j = second[q];
+      force_out[j] -= pair_force[q];
+      torque_out[j] += pair_torque_j[q];
+      if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
     }
-    for (std::size_t k = 0; k < nw; ++k) {
-      const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
-      const Wall& w = walls[k];
-      const double gap = (position[i] - w.point).dot(w.normal);
-      if (gap >= radius[i]) {
-        if (wall_touching[slot]) {
-          wall_touching[slot] = 0;
-          wall_xi[slot].setZero();
+    for (long long k = lo; k < listed; ++k) {
+      const std::int32_t q = touching_now[k];
+      const std::int32_t i = first[q];
+      const std::int32_t j = second[q];
+      force_out[i] += pair_force[q];
+      torque_out[i] += pair_torque_i[q];
+      if ((body[i] >= 0) & (body[j] < 0)) from_free_out[i] += pair_force[q];
+      if (j >= b) continue;  // another thread's particle: it sums this pair as incoming
+      force_out[j] -= pair_force[q];
+      torque_out[j] += pair_torque_j[q];
+      if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
+    }
+
+    // 3. Wall contacts in wall order, then gravity.
+    for (long long i = a; i < b; ++i) {
+      Vec3 force = force_out[i];
+      Vec3 torque = torque_out[i];
+      for (std::size_t k = 0; k < nw; ++k) {
+        const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
+        const Wall& w = walls[k];
+        const double gap = (position[i] - w.point).dot(w.normal);
+        if (gap >= radius[i]) {
+          if (wall_touching[slot]) {
+            wall_touching[slot] = 0;
+            wall_xi[slot].setZero();
+          }
+          continue;
         }
-        continue;
+        ContactKinematics c;
+        c.normal = w.normal;
+        c.overlap = radius[i] - gap;
+        const double ai = radius[i] - 0.5 * c.overlap;
+        c.velocity = velocity[i];
+        c.spin_velocity = c.normal.cross(ai * spin[i]);
+        c.radius = radius[i];
+        c.mass = mass[i];
+        const ContactForce f = evaluate_hertz_history(wall_params[k * nm + material[i]], c, dt,
+                                                      update_history, wall_xi[slot]);
+        wall_touching[slot] = 1;
+        wall_scalars[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
+        wall_force[slot] = f.force;
+        force += f.force;
+        torque -= ai * c.normal.cross(f.tangential);
       }
-      ContactKinematics c;
-      c.normal = w.normal;
-      c.overlap = radius[i] - gap;
-      const double ai = radius[i] - 0.5 * c.overlap;
-      c.velocity = velocity[i];
-      c.spin_velocity = c.normal.cross(ai * spin[i]);
-      c.radius = radius[i];
-      c.mass = mass[i];
-      const ContactForce f = evaluate_hertz_history(wall_params[k * nm + material[i]], c, dt,
-                                                    update_history, wall_xi[slot]);
-      wall_touching[slot] = 1;
-      wall_scalars[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
-      wall_force[slot] = f.force;
-      force += f.force;
-      torque -= ai * c.normal.cross(f.tangential);
+      if (body[i] < 0) force += mass[i] * gravity;
+      force_out[i] = force;
+      torque_out[i] = torque;
     }
-    if (!member) force += mass[i] * gravity;
-    force_out[i] = force;
-    torque_out[i] = torque;
-    if (member) from_free_out[i] = from_free;
   }
   sum_body_forces();
 }

@@ -55,7 +55,7 @@ std::vector<ContactRecord> World::contacts() const {
       r.kn = (4.0 / 3.0) * params.youngs_modulus * sqrt_rd;
       r.kt = 8.0 * params.shear_modulus * sqrt_rd;
       r.normal = params_.box.minimum_image(p.position[i] - p.position[j]).normalized();
-      r.force = slot_force_[neighbors_.slot_of_first()[q]];
+      r.force = pair_force_[q];
       out.push_back(r);
     }
     for (std::size_t k = 0; k < nw; ++k) {

@@ -162,8 +162,10 @@ void World::update_neighbors(bool force_rebuild) {
   const std::size_t pairs = neighbors_.pair_count();
   pair_xi_.assign(pairs, Vec3::Zero());
   pair_touching_.assign(pairs, 0);
-  slot_force_.assign(2 * pairs, Vec3::Zero());
-  slot_torque_.assign(2 * pairs, Vec3::Zero());
+  pair_force_.resize(pairs);
+  pair_torque_i_.resize(pairs);
+  pair_torque_j_.resize(pairs);
+  incoming_team_ = 0;
   pair_scalars_.resize(pairs);
   touching_pairs_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());

@@ -48,27 +48,14 @@ void expect_matches_brute_force(const Box& box, std::size_t n, int threads) {
   for (std::size_t q = 0; q < list.pair_count(); ++q)
     got.emplace_back(list.first()[q], list.second()[q]);
   EXPECT_EQ(got, brute_force(p, box, skin));  // same pairs, same (i, j) order
-  // Incidences: each particle's pairs, by ascending partner id.
+  // pair_begin: particle i's pairs (i, j) are [pair_begin[i], pair_begin[i + 1]); the force
+  // sum's order (ascending partner id) relies on it and on the (i, j) order above.
+  ASSERT_EQ(list.pair_begin().size(), p.size() + 1);
+  EXPECT_EQ(list.pair_begin().front(), 0);
+  EXPECT_EQ(static_cast<std::size_t>(list.pair_begin().back()), list.pair_count());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::vector<int> partners;
-    for (int s = list.incidence_begin()[i]; s < list.incidence_begin()[i + 1]; ++s) {
-      const int q = list.incidence()[s];
-      ASSERT_TRUE(list.first()[q] == static_cast<int>(i) ||
-                  list.second()[q] == static_cast<int>(i));
-      partners.push_back(list.first()[q] == static_cast<int>(i) ? list.second()[q]
-                                                                : list.first()[q]);
-    }
-    EXPECT_TRUE(std::is_sorted(partners.begin(), partners.end()));
-    for (std::size_t k = 0; k < partners.size(); ++k) {
-      EXPECT_EQ(list.incidence_partner()[list.incidence_begin()[i] + k], partners[k]);
-    }
-  }
-  // Each pair's two slots point back at it.
-  for (std::size_t q = 0; q < list.pair_count(); ++q) {
-    EXPECT_EQ(list.incidence()[list.slot_of_first()[q]], static_cast<int>(q));
-    EXPECT_EQ(list.incidence()[list.slot_of_second()[q]], static_cast<int>(q));
-    EXPECT_EQ(list.incidence_partner()[list.slot_of_first()[q]], list.second()[q]);
-    EXPECT_EQ(list.incidence_partner()[list.slot_of_second()[q]], list.first()[q]);
+    for (int q = list.pair_begin()[i]; q < list.pair_begin()[i + 1]; ++q)
+      EXPECT_EQ(list.first()[q], static_cast<int>(i));
   }
 }
 

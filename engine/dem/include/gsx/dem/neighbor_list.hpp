@@ -2,8 +2,7 @@
 // Cell list + Verlet list with a skin. The list holds every pair i < j whose (minimum-image)
 // distance is below r_i + r_j + skin, except two members of the same rigid body; it is rebuilt
 // when the largest displacement since the last build exceeds skin / 2, so no pair can come into
-// contact unseen. Pairs are sorted by (i, j). For the deterministic gather, every particle also
-// gets its incident pairs ordered by partner id.
+// contact unseen. Pairs are sorted by (i, j).
 #include <cstdint>
 #include <vector>
 
@@ -24,22 +23,11 @@ class NeighborList {
   const std::vector<std::int32_t>& second() const { return second_; }  // j of each pair, j > i
   // Pairs whose first particle is i: [pair_begin()[i], pair_begin()[i + 1]).
   const std::vector<std::int32_t>& pair_begin() const { return pair_begin_; }
-  // Incident pairs of particle i, by ascending partner id:
-  // incidence()[incidence_begin()[i] .. incidence_begin()[i + 1]); each is a pair index.
-  const std::vector<std::int32_t>& incidence_begin() const { return incidence_begin_; }
-  const std::vector<std::int32_t>& incidence() const { return incidence_; }
-  // The partner of each incidence, and where each pair sits in its two particles' incidence
-  // lists: slot_of_first()[q] in first()[q]'s, slot_of_second()[q] in second()[q]'s.
-  const std::vector<std::int32_t>& incidence_partner() const { return incidence_partner_; }
-  const std::vector<std::int32_t>& slot_of_first() const { return slot_of_first_; }
-  const std::vector<std::int32_t>& slot_of_second() const { return slot_of_second_; }
   double skin() const { return skin_; }
   std::uint64_t builds() const { return builds_; }
 
  private:
   std::vector<std::int32_t> first_, second_, pair_begin_;
-  std::vector<std::int32_t> incidence_begin_, incidence_, incidence_partner_;
-  std::vector<std::int32_t> slot_of_first_, slot_of_second_;
   std::vector<Vec3> position_at_build_;
   // Cell grid scratch (kept to avoid reallocating at every build).
   std::vector<std::int32_t> cell_begin_, cell_particles_, particle_cell_, count_;

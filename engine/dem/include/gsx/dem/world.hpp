@@ -118,6 +118,8 @@ class World {
   void wrap_free_particles();
   void place_members();
   void sum_body_forces();
+  // Fills incoming_pairs_ for compute_forces' partition of the particles among `team` threads.
+  void list_incoming_pairs(int team);
 
   MaterialTable materials_;
   WorldParams params_;
@@ -132,12 +134,17 @@ class World {
   // Per pair of the neighbour list:
   std::vector<Vec3> pair_xi_;
   std::vector<std::uint8_t> pair_touching_;
-  // Per incidence (the neighbour list's slots, 2 per pair): the pair's force and torque on that
-  // particle; zero while the pair does not touch, so a particle's sum runs over contiguous slots.
-  std::vector<Vec3> slot_force_;
-  std::vector<Vec3> slot_torque_;
+  // The force on i and the torques on i and j of each touching pair (i, j); set only while it
+  // touches.
+  std::vector<Vec3> pair_force_;
+  std::vector<Vec3> pair_torque_i_;
+  std::vector<Vec3> pair_torque_j_;
   std::vector<ContactScalars> pair_scalars_;
   std::vector<std::int32_t> touching_pairs_;  // scratch of compute_forces: pairs in contact
+  // Per thread of compute_forces: the pairs whose second particle it owns but not the first,
+  // ascending; for a team of incoming_team_ threads (0: to be listed after a rebuild).
+  std::vector<std::vector<std::int32_t>> incoming_pairs_;
+  int incoming_team_ = 0;
   // The previous list's history, kept across a rebuild to hand it over by (i, j).
   std::vector<std::int32_t> old_second_, old_pair_begin_;
   std::vector<Vec3> old_xi_;
