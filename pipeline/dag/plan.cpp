@@ -1,6 +1,7 @@
 #include "dag/plan.hpp"
 
 #include <cmath>
+#include <gsx/network/analysis_version.hpp>
 
 namespace gsx::dag {
 namespace {
@@ -90,7 +91,8 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
       previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
                       "shear/" + std::to_string(k));
       shear_keys.push_back(previous);
-      analyze_keys.push_back(make(StageKind::analyze, json::object(), {previous},
+      json analyze_params = {{"analysis_version", gsx::network::kAnalysisVersion}};
+      analyze_keys.push_back(make(StageKind::analyze, std::move(analyze_params), {previous},
                                   experiment.analyze_threads, r, "analyze/" + std::to_string(k)));
     }
     std::vector<std::string> events_inputs = shear_keys;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <gsx/network/analysis_version.hpp>
 #include <set>
 
 #include "dag/plan_format.hpp"
@@ -76,6 +77,19 @@ TEST(Plan, ExtendingTheShearReusesFinishedSegments) {
   // pack, consolidate, 3 shear and 3 analyze stages are the same; events and report are new.
   EXPECT_EQ(shared, 8u);
   EXPECT_EQ(count_kind(after, StageKind::shear), 5u);
+}
+
+TEST(Plan, AnalyzeStagesCarryTheAnalysisVersion) {
+  // The network analysis's version is a parameter of the analyze stages only: a new analysis
+  // re-runs them (and events and report, which read them) but not the DEM stages.
+  const Plan plan = build_plan(sweep_experiment(), "v1");
+  for (const auto& s : plan.stages()) {
+    EXPECT_EQ(s.params.contains("analysis_version"), s.kind == StageKind::analyze)
+        << kind_name(s.kind);
+    if (s.kind == StageKind::analyze) {
+      EXPECT_EQ(s.params["analysis_version"], gsx::network::kAnalysisVersion);
+    }
+  }
 }
 
 TEST(Plan, PhysicsVersionEntersEveryKey) {
