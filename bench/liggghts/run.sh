@@ -5,6 +5,8 @@
 #   (default build/release, 2000 LIGGGHTS steps, 3 rounds)
 # The machine is shared and noisy: each round runs LIGGGHTS, then gsx at 1 and 2 threads, and the
 # ratios are of each engine's best round (the least disturbed), with every round printed too.
+# The serial runs (LIGGGHTS, gsx at 1 thread) are pinned to the same core: the cores of a
+# shared virtual machine can differ in speed by a quarter.
 # Installs Debian's liggghts if it is missing. The consolidated layer is cached in BUILD_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -25,11 +27,16 @@ mkdir -p "$work"
 export GSX_BENCH_LAYER="$build/bench/dem/layer_bench_7996.ckpt"
 "$build/bench/dem/dem_layer_to_liggghts" "$work/layer.data" "$work/layer.vars"
 
+pin=""
+command -v taskset >/dev/null && pin="taskset -c 0"
 # Per round: LIGGGHTS, one process (serial), then gsx at 1 and 2 threads, back to back.
 for round in $(seq 1 "$rounds"); do
-  (cd "$work" && liggghts -in "$OLDPWD/bench/liggghts/sheared_layer.in" -log none -echo none \
+  (cd "$work" && $pin liggghts -in "$OLDPWD/bench/liggghts/sheared_layer.in" -log none -echo none \
     -var data layer.data -var vars layer.vars -var steps "$steps" > "liggghts.$round.out")
-  "$build/bench/dem/dem_layer_bench" --benchmark_format=json > "$work/gsx.$round.json"
+  $pin "$build/bench/dem/dem_layer_bench" --benchmark_filter='/1/' --benchmark_format=json \
+    > "$work/gsx.$round.1.json"
+  "$build/bench/dem/dem_layer_bench" --benchmark_filter='/2/' --benchmark_format=json \
+    > "$work/gsx.$round.2.json"
 done
 
 python3 - "$work" "$rounds" <<'PY'
@@ -43,8 +50,9 @@ for r in range(1, rounds + 1):
         sys.exit(f"no 'Loop time' line in LIGGGHTS output {work}/liggghts.{r}.out")
     seconds, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
     liggghts.append(seconds / (steps * atoms) * 1e9)
-    for b in json.load(open(f"{work}/gsx.{r}.json"))["benchmarks"]:
-        gsx.setdefault(int(b["threads"]), []).append(b)
+    for threads in (1, 2):
+        for b in json.load(open(f"{work}/gsx.{r}.{threads}.json"))["benchmarks"]:
+            gsx.setdefault(int(b["threads"]), []).append(b)
 rounds_text = lambda values: " ".join(f"{v:.1f}" for v in values)
 best = min(liggghts)
 print(f"LIGGGHTS  {procs} proc:   {best:7.1f} ns per particle-step ({atoms} atoms, {steps} steps;"

@@ -44,7 +44,7 @@ void World::list_incoming_pairs(int team) {
 void World::compute_forces(bool update_history) {
   // Raw pointers, hoisted: the byte stores to the touching flags could otherwise alias the
   // vectors' own pointers and force reloads in the inner loops.
-  const Box box = params_.box;
+  const PeriodicImage minimum_image(params_.box);
   const double dt = params_.timestep;
   const Vec3 gravity = params_.gravity;
   const int nm = materials_.size();
@@ -98,8 +98,7 @@ void World::compute_forces(bool update_history) {
       const std::int32_t i = first[q];
       const std::int32_t j = second[q];
       const double rsum = radius[i] + radius[j];
-      const bool in_contact =
-          box.minimum_image(position[i] - position[j]).squaredNorm() < rsum * rsum;
+      const bool in_contact = minimum_image(position[i] - position[j]).squaredNorm() < rsum * rsum;
       // A contact just ended: rare, so one well-predicted branch (bitwise &, not &&, which
       // would branch on in_contact first).
       if ((touching[q] != 0) & !in_contact) {
@@ -117,7 +116,7 @@ void World::compute_forces(bool update_history) {
         const std::int32_t q = touching_now[k + std::min(l, valid - 1)];
         const std::int32_t i = first[q];
         const std::int32_t j = second[q];
-        const Vec3 d = box.minimum_image(position[i] - position[j]);
+        const Vec3 d = minimum_image(position[i] - position[j]);
         const HertzHistoryParams& p = params[material[i] * nm + material[j]];
         for (int c = 0; c < 3; ++c) {
           batch.d[c][l] = d[c];

@@ -2,6 +2,7 @@
 // The simulation box. A periodic axis wraps positions into [lo, hi); a non-periodic axis only
 // bounds the cell grid (particles outside it are still handled, in the edge cells).
 #include <array>
+#include <cmath>
 
 #include "gsx/dem/types.hpp"
 
@@ -26,6 +27,28 @@ struct Box {
     }
     return d;
   }
+};
+
+// Box::minimum_image without branches, for the hot pair loops: d - L round(d / L) on periodic
+// axes, d - 0 on the others. It gives the same bits as Box::minimum_image except for separations
+// within rounding of half a period, which no pair of a neighbour list has (its box is wider than
+// two cut-offs along a periodic axis).
+class PeriodicImage {
+ public:
+  explicit PeriodicImage(const Box& box) {
+    for (int a = 0; a < 3; ++a) {
+      period_[a] = box.periodic[a] ? box.hi[a] - box.lo[a] : 0.0;
+      inverse_[a] = box.periodic[a] ? 1.0 / period_[a] : 0.0;
+    }
+  }
+  Vec3 operator()(Vec3 d) const {
+    for (int a = 0; a < 3; ++a) d[a] -= period_[a] * std::nearbyint(d[a] * inverse_[a]);
+    return d;
+  }
+
+ private:
+  std::array<double, 3> period_{};
+  std::array<double, 3> inverse_{};
 };
 
 }  // namespace gsx::dem
