@@ -42,7 +42,8 @@ class PeriodicImage {
     }
   }
   Vec3 operator()(Vec3 d) const {
-    for (int a = 0; a < 3; ++a) d[a] -= period_[a] * std::nearbyint(d[a] * inverse_[a]);
+    // "+ 0.0" turns a shift of -0 into +0, so that d - shift keeps the sign of a zero d.
+    for (int a = 0; a < 3; ++a) d[a] -= period_[a] * std::nearbyint(d[a] * inverse_[a]) + 0.0;
     return d;
   }
 
