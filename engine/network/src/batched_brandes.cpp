@@ -24,14 +24,12 @@ BatchedBrandes::BatchedBrandes(const TraversalGraph& graph)
     : graph_(graph),
       dist_(graph.node_count()),
       sigma_(graph.node_count()),
-      incoming_(graph.node_count()),
       coef_(graph.node_count()),
       level_coef_(graph.node_count()),
       stamp_(graph.node_count(), 0),
       level_nodes_(graph.node_count() * kLanes + 1) {
   for (auto& d : dist_) d = LaneDists{} + kUnreached;
   for (auto& s : sigma_) s = LaneDoubles{};
-  for (auto& s : incoming_) s = LaneDoubles{};
   for (auto& c : coef_) c = LaneDoubles{};
 }
 
@@ -60,7 +58,9 @@ std::int64_t BatchedBrandes::count(const LaneDists& mask) {
 void BatchedBrandes::run(std::span<const std::uint32_t> sources, std::int64_t sign,
                          FixedPointTotals& totals) {
   start(sources);
-  if (!forward_push()) {
+  if (forward_push()) {
+    clear_coefficients();
+  } else {
     reset();
     start(sources);
     forward_pull();
@@ -99,7 +99,7 @@ bool BatchedBrandes::end_level(std::size_t level_end, std::int32_t d, bool settl
   for (std::size_t k = level_end; k < level_size_; ++k) {
     const std::uint32_t w = level_nodes_[k];
     const LaneDists here = dist_[w] == d + 1;
-    if (settle_incoming) sigma_[w] = wide(here) ? incoming_[w] : sigma_[w];
+    if (settle_incoming) sigma_[w] = wide(here) ? coef_[w] : sigma_[w];
     inexact |= wide(here) & (sigma_[w] >= kExactIntegers);
     reached -= here;  // a true lane is -1
   }
@@ -116,7 +116,7 @@ bool BatchedBrandes::forward_push() {
   const std::uint32_t* targets = graph_.targets.data();
   LaneDists* dist = dist_.data();
   const LaneDoubles* sigma = sigma_.data();
-  LaneDoubles* incoming = incoming_.data();
+  LaneDoubles* incoming = coef_.data();
   std::uint32_t* nodes = level_nodes_.data();
   const LaneDoubles zero{};
   const LaneDists unreached = LaneDists{} + kUnreached;
@@ -133,7 +133,7 @@ bool BatchedBrandes::forward_push() {
         const std::uint32_t w = targets[e];
         const LaneDists dw = dist[w];
         // Unmasked: lanes where w is unreached or at d+1 gain v's paths; in lanes where w is
-        // at d-1 or d it adds to a value already read (incoming_), and sv is 0 off level d.
+        // at d-1 or d it adds to a value already read (coef_), and sv is 0 off level d.
         incoming[w] += sv;
         dist[w] = dw < step ? dw : step;
         // Branch-free append: whether w is new at this level is unpredictable. w joins the list
@@ -212,11 +212,14 @@ void BatchedBrandes::backward(FixedPointTotals& totals, std::int64_t sign) {
   }
 }
 
+void BatchedBrandes::clear_coefficients() {
+  for (std::size_t k = 0; k < level_size_; ++k) coef_[level_nodes_[k]] = LaneDoubles{};
+}
+
 void BatchedBrandes::reset() {
   for (std::size_t k = 0; k < level_size_; ++k) {
     const std::uint32_t v = level_nodes_[k];
     dist_[v] = LaneDists{} + kUnreached;
-    incoming_[v] = LaneDoubles{};
     coef_[v] = LaneDoubles{};
   }
 }

@@ -50,20 +50,21 @@ class BatchedBrandes {
   // false otherwise. Pull sums in adjacency order and is always deterministic.
   bool forward_push();
   void forward_pull();
-  // settle_incoming: the push sweep's path counts are in incoming_ and move to sigma_ here.
+  // settle_incoming: the push sweep's path counts are in coef_ and move to sigma_ here.
   bool end_level(std::size_t level_end, std::int32_t d, bool settle_incoming);
   void backward(FixedPointTotals& totals, std::int64_t sign);
   void reset();
+  void clear_coefficients();
   std::uint32_t next_stamp();
 
   const TraversalGraph& graph_;
   std::vector<LaneDists> dist_;     // hops from each lane's source; kUnreached if not reached
   std::vector<LaneDoubles> sigma_;  // shortest-path counts; read only where reached
-  // Path counts arriving from the level above, added to every lane unmasked (push). A lane of a
-  // node is read once, when it joins a level; what arrives in it later is never read.
-  std::vector<LaneDoubles> incoming_;
-  // (1 + delta) / sigma, filled by the backward sweep one level at a time, 0 in lanes below the
-  // level being swept: so a node sums its neighbours' coefficients without a level test.
+  // Two uses, one array (a smaller working set). During the push sweep: path counts arriving from
+  // the level above, added to every lane unmasked; a lane of a node is read once, when it joins
+  // a level, and what arrives in it later is never read. Then zeroed. During the backward sweep:
+  // (1 + delta) / sigma, filled one level at a time, 0 in lanes below the level being swept, so
+  // a node sums its neighbours' coefficients without a level test.
   std::vector<LaneDoubles> coef_;
   std::vector<LaneDoubles> level_coef_;  // the level's new coefficients, until it is done
   std::vector<std::uint32_t> stamp_;     // de-duplication of nodes added to a level (pull)
