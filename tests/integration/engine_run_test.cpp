@@ -97,20 +97,25 @@ TEST_F(EngineRun, SigtermCheckpointsTheShearAndResumesBitIdentically) {
   const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
                                    "--jobs", "1", "--progress", "log"},
                                   root_ / "term.out");
-  // Wait until a shear segment is running, then ask the run to stop.
+  // Wait until a shear segment is running, then ask the run to stop. The wait is long: under
+  // the sanitizers on a busy machine packing and consolidation took more than 30 s.
   const fs::path db = w / "gsx.sqlite";
-  for (int i = 0; i < 600; ++i) {
+  bool shearing = false;
+  for (int i = 0; i < 6000 && !shearing; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     try {
-      if (count_rows(db,
-                     "SELECT count(*) FROM stages WHERE kind = 'shear' AND status = "
-                     "'running'") > 0) {
-        break;
-      }
+      shearing = count_rows(db,
+                            "SELECT count(*) FROM stages WHERE kind = 'shear' AND status = "
+                            "'running'") > 0;
     } catch (const std::exception&) {
       // The database is not there, or not migrated, yet.
     }
   }
+  if (!shearing) {
+    ::kill(pid, SIGKILL);
+    wait_process(pid);
+  }
+  ASSERT_TRUE(shearing) << "no shear stage was running within 5 minutes";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(pid, SIGTERM);
   EXPECT_EQ(wait_process(pid), 130);

@@ -23,13 +23,26 @@ inline double contact_mass(double mi, double mj, bool i_free, bool j_free) {
 
 }  // namespace
 
-void World::list_incoming_pairs(int team) {
-  // Thread t owns particles [n t / team, n (t + 1) / team) and the pairs whose first particle it
-  // owns; a pair whose second particle another thread owns is "incoming" there.
-  const long long n = static_cast<long long>(particles_.size());
-  std::vector<std::int32_t> owner(particles_.size());
+void World::partition_particles(int team) {
+  // Thread t owns particles [block_begin_[t], block_begin_[t + 1]) and the pairs whose first
+  // particle it owns. The blocks balance pairs plus particles (a particle's own work, walls and
+  // sums, weighs about one pair): plate grains come last and are the first of few pairs, so
+  // equal particle counts gave the first thread a third more pairs than the second.
+  const std::size_t n = particles_.size();
+  const std::int32_t* const pair_begin = neighbors_.pair_begin().data();
+  const auto work_before = [&](std::size_t k) { return static_cast<double>(pair_begin[k] + k); };
+  const double total = work_before(n);
+  block_begin_.assign(static_cast<std::size_t>(team) + 1, n);
+  block_begin_[0] = 0;
+  std::size_t k = 0;
+  for (int t = 1; t < team; ++t) {
+    while (k < n && work_before(k) < total * t / team) ++k;
+    block_begin_[t] = k;
+  }
+  // A pair whose second particle another thread owns is "incoming" there.
+  std::vector<std::int32_t> owner(n);
   for (int t = 0; t < team; ++t) {
-    for (long long k = n * t / team; k < n * (t + 1) / team; ++k) owner[k] = t;
+    for (std::size_t i = block_begin_[t]; i < block_begin_[t + 1]; ++i) owner[i] = t;
   }
   incoming_pairs_.assign(static_cast<std::size_t>(team), {});
   const std::int32_t* const first = neighbors_.first().data();
@@ -38,7 +51,7 @@ void World::list_incoming_pairs(int team) {
     const std::int32_t to = owner[second[q]];
     if (to != owner[first[q]]) incoming_pairs_[to].push_back(static_cast<std::int32_t>(q));
   }
-  incoming_team_ = team;
+  partition_team_ = team;
 }
 
 void World::compute_forces(bool update_history) {
@@ -67,7 +80,6 @@ void World::compute_forces(bool update_history) {
   Vec3* const pair_torque_j = pair_torque_j_.data();
   ContactScalars* const scalars = pair_scalars_.data();
   std::int32_t* const touching_now = touching_pairs_.data();
-  const long long n = static_cast<long long>(particles_.size());
   const std::size_t nw = walls_.size();
   const Wall* const walls = walls_.data();
   Vec3* const wall_xi = wall_xi_.data();
@@ -84,10 +96,10 @@ void World::compute_forces(bool update_history) {
     const int team = omp_get_num_threads();
     const int member = omp_get_thread_num();
 #pragma omp single
-    if (incoming_team_ != team) list_incoming_pairs(team);
+    if (partition_team_ != team) partition_particles(team);
     // This thread's particles, and the pairs whose first particle is one of them.
-    const long long a = n * member / team;
-    const long long b = n * (member + 1) / team;
+    const auto a = static_cast<long long>(block_begin_[static_cast<std::size_t>(member)]);
+    const auto b = static_cast<long long>(block_begin_[static_cast<std::size_t>(member) + 1]);
     const long long lo = pair_begin[a];
     const long long hi = pair_begin[b];
 

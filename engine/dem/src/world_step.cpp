@@ -165,7 +165,7 @@ void World::update_neighbors(bool force_rebuild) {
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
-  incoming_team_ = 0;
+  partition_team_ = 0;
   pair_scalars_.resize(pairs);
   touching_pairs_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());

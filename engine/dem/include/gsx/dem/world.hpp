@@ -118,8 +118,9 @@ class World {
   void wrap_free_particles();
   void place_members();
   void sum_body_forces();
-  // Fills incoming_pairs_ for compute_forces' partition of the particles among `team` threads.
-  void list_incoming_pairs(int team);
+  // Splits the particles among compute_forces' `team` threads (block_begin_) and lists each
+  // thread's incoming pairs.
+  void partition_particles(int team);
 
   MaterialTable materials_;
   WorldParams params_;
@@ -141,10 +142,12 @@ class World {
   std::vector<Vec3> pair_torque_j_;
   std::vector<ContactScalars> pair_scalars_;
   std::vector<std::int32_t> touching_pairs_;  // scratch of compute_forces: pairs in contact
-  // Per thread of compute_forces: the pairs whose second particle it owns but not the first,
-  // ascending; for a team of incoming_team_ threads (0: to be listed after a rebuild).
+  // Per thread of compute_forces: its first particle (block_begin_, one more entry at the end),
+  // and the pairs whose second particle it owns but not the first, ascending; for a team of
+  // partition_team_ threads (0: to be partitioned after a rebuild).
+  std::vector<std::size_t> block_begin_;
   std::vector<std::vector<std::int32_t>> incoming_pairs_;
-  int incoming_team_ = 0;
+  int partition_team_ = 0;
   // The previous list's history, kept across a rebuild to hand it over by (i, j).
   std::vector<std::int32_t> old_second_, old_pair_begin_;
   std::vector<Vec3> old_xi_;
