@@ -171,13 +171,15 @@ void World::compute_forces(bool update_history) {
       torque_out[k].setZero();
       from_free_out[k].setZero();
     }
-    for (const std::int32_t q : incoming_pairs_[static_cast<std::size_t>(member)]) {
-      if (!touching[q]) continue;
+    const auto add_to_second = [&](std::int32_t q) {
       const std::int32_t i = first[q];
       const std::int32_t j = second[q];
       force_out[j] -= pair_force[q];
       torque_out[j] += pair_torque_j[q];
       if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
+    };
+    for (const std::int32_t q : incoming_pairs_[static_cast<std::size_t>(member)]) {
+      if (touching[q]) add_to_second(q);
     }
     for (long long k = lo; k < listed; ++k) {
       const std::int32_t q = touching_now[k];
@@ -186,10 +188,8 @@ void World::compute_forces(bool update_history) {
       force_out[i] += pair_force[q];
       torque_out[i] += pair_torque_i[q];
       if ((body[i] >= 0) & (body[j] < 0)) from_free_out[i] += pair_force[q];
-      if (j >= b) continue;  // another thread's particle: it sums this pair as incoming
-      force_out[j] -= pair_force[q];
-      torque_out[j] += pair_torque_j[q];
-      if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
+      // A particle of another thread sums this pair as incoming.
+      if (j < b) add_to_second(q);
     }
 
     // 3. Wall contacts in wall order, then gravity.

@@ -49,9 +49,9 @@ bool BatchedBrandes::any(const LaneDists& mask) {
 #endif
 }
 
-std::int64_t BatchedBrandes::count(const LaneDists& mask) {
+std::int64_t BatchedBrandes::count(const LaneDists& masks) {
   std::int64_t n = 0;
-  for (int l = 0; l < kLanes; ++l) n -= mask[l];  // a true lane is -1
+  for (int l = 0; l < kLanes; ++l) n -= masks[l];  // a true lane is -1
   return n;
 }
 
@@ -101,9 +101,9 @@ bool BatchedBrandes::end_level(std::size_t level_end, std::int32_t d, bool settl
     const LaneDists here = dist_[w] == d + 1;
     if (settle_incoming) sigma_[w] = wide(here) ? coef_[w] : sigma_[w];
     inexact |= wide(here) & (sigma_[w] >= kExactIntegers);
-    reached -= here;  // a true lane is -1
+    reached += here;  // per lane, minus the number of nodes it reached at d+1
   }
-  const std::int64_t count_here = -count(reached);
+  const std::int64_t count_here = count(reached);
   pairs_ += count_here;
   path_sum_ += (d + 1) * count_here;
   level_begin_.push_back(level_size_);

@@ -41,7 +41,8 @@ class BatchedBrandes {
   // By reference: a 64-byte vector passed by value has a different ABI with and without AVX-512.
   static LaneWide wide(const LaneDists& mask) { return __builtin_convertvector(mask, LaneWide); }
   static bool any(const LaneDists& mask);
-  static std::int64_t count(const LaneDists& mask);
+  // The true lanes (-1 each) of a mask, or of a sum of masks.
+  static std::int64_t count(const LaneDists& masks);
 
   void start(std::span<const std::uint32_t> sources);
   // Forward sweeps: both fill dist_, sigma_ and the level lists. Push adds path counts in the
