@@ -1,5 +1,5 @@
-// Bit-identical results: 1 vs 2 threads, different neighbour-rebuild schedules (skins), and a run
-// stopped, restored into a fresh World and continued vs one never stopped.
+// Bit-identical results: 1 vs 2 and 3 threads, different neighbour-rebuild schedules (skins), and a
+// run stopped, restored into a fresh World and continued vs one never stopped.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -53,6 +53,19 @@ TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
   two.run(kSteps);
   EXPECT_GT(one.contacts().size(), 500u);  // a contact-rich scene
   expect_identical(one, two);
+}
+
+// Three threads on two cores: the threads' blocks follow their measured speed (force_split.hpp),
+// so they differ from run to run and between the two phases; the bits must not.
+TEST(Determinism, OneAndThreeThreadsAreBitIdentical) {
+  World one = dense_world(1, 10e-6);
+  World three = dense_world(3, 10e-6);
+  one.initialize();
+  three.initialize();
+  ASSERT_EQ(three.threads(), 3);
+  one.run(kSteps);
+  three.run(kSteps);
+  expect_identical(one, three);
 }
 
 TEST(Determinism, IndependentOfNeighbourRebuildTiming) {

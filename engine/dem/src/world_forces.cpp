@@ -1,7 +1,8 @@
-// Contact forces: each thread evaluates the touching pairs of its block of particles into
-// per-pair arrays, then sums its particles' contacts in ascending partner id and adds their wall
-// contacts (in wall order) and gravity. The result does not depend on the thread count or on the
-// list (pairs out of contact contribute nothing).
+// Contact forces: each thread evaluates the touching pairs and wall contacts of its evaluation
+// block of particles into per-pair and per-wall-slot arrays; after a barrier it sums its sum
+// block's contacts in ascending partner id, their wall contacts in wall order, and gravity
+// (force_split.hpp places the blocks). The result does not depend on the thread count, on the
+// blocks or on the list (pairs out of contact contribute nothing).
 #include <omp.h>
 
 #include <algorithm>
@@ -22,37 +23,6 @@ inline double contact_mass(double mi, double mj, bool i_free, bool j_free) {
 }
 
 }  // namespace
-
-void World::partition_particles(int team) {
-  // Thread t owns particles [block_begin_[t], block_begin_[t + 1]) and the pairs whose first
-  // particle it owns. The blocks balance pairs plus particles (a particle's own work, walls and
-  // sums, weighs about one pair): plate grains come last and are the first of few pairs, so
-  // equal particle counts gave the first thread a third more pairs than the second.
-  const std::size_t n = particles_.size();
-  const std::int32_t* const pair_begin = neighbors_.pair_begin().data();
-  const auto work_before = [&](std::size_t k) { return static_cast<double>(pair_begin[k] + k); };
-  const double total = work_before(n);
-  block_begin_.assign(static_cast<std::size_t>(team) + 1, n);
-  block_begin_[0] = 0;
-  std::size_t k = 0;
-  for (int t = 1; t < team; ++t) {
-    while (k < n && work_before(k) < total * t / team) ++k;
-    block_begin_[t] = k;
-  }
-  // A pair whose second particle another thread owns is "incoming" there.
-  std::vector<std::int32_t> owner(n);
-  for (int t = 0; t < team; ++t) {
-    for (std::size_t i = block_begin_[t]; i < block_begin_[t + 1]; ++i) owner[i] = t;
-  }
-  incoming_pairs_.assign(static_cast<std::size_t>(team), {});
-  const std::int32_t* const first = neighbors_.first().data();
-  const std::int32_t* const second = neighbors_.second().data();
-  for (std::size_t q = 0; q < neighbors_.pair_count(); ++q) {
-    const std::int32_t to = owner[second[q]];
-    if (to != owner[first[q]]) incoming_pairs_[to].push_back(static_cast<std::int32_t>(q));
-  }
-  partition_team_ = team;
-}
 
 void World::compute_forces(bool update_history) {
   // Raw pointers, hoisted: the byte stores to the touching flags could otherwise alias the
@@ -86,6 +56,7 @@ void World::compute_forces(bool update_history) {
   std::uint8_t* const wall_touching = wall_touching_.data();
   ContactScalars* const wall_scalars = wall_scalars_.data();
   Vec3* const wall_force = wall_force_.data();
+  Vec3* const wall_torque = wall_torque_.data();
   Vec3* const force_out = particles_.force.data();
   Vec3* const torque_out = particles_.torque.data();
   Vec3* const from_free_out = force_from_free_.data();
@@ -96,137 +67,167 @@ void World::compute_forces(bool update_history) {
     const int team = omp_get_num_threads();
     const int member = omp_get_thread_num();
 #pragma omp single
-    if (partition_team_ != team) partition_particles(team);
-    // This thread's particles, and the pairs whose first particle is one of them.
-    const auto a = static_cast<long long>(block_begin_[static_cast<std::size_t>(member)]);
-    const auto b = static_cast<long long>(block_begin_[static_cast<std::size_t>(member) + 1]);
-    const long long lo = pair_begin[a];
-    const long long hi = pair_begin[b];
-
-    // 1. List the pairs in contact without a branch per pair (which pairs of the list touch is
-    // unpredictable), then evaluate only those, in vectorised batches (contact_batch.hpp).
-    long long listed = lo;
-    for (long long q = lo; q < hi; ++q) {
-      const std::int32_t i = first[q];
-      const std::int32_t j = second[q];
-      const double rsum = radius[i] + radius[j];
-      const bool in_contact = minimum_image(position[i] - position[j]).squaredNorm() < rsum * rsum;
-      // A contact just ended: rare, so one well-predicted branch (bitwise &, not &&, which
-      // would branch on in_contact first).
-      if ((touching[q] != 0) & !in_contact) {
-        touching[q] = 0;
-        xi[q].setZero();
-      }
-      touching_now[listed] = static_cast<std::int32_t>(q);
-      listed += in_contact;
+    {
+      if (force_split_.due(team)) force_split_.split(neighbors_, team);
+      eval_listed_.resize(static_cast<std::size_t>(team));
     }
-    // Batches of touching pairs; the last one is padded by repeating its final pair.
-    detail::ContactBatch batch;
-    for (long long k = lo; k < listed; k += detail::kContactBatch) {
-      const int valid = static_cast<int>(std::min<long long>(detail::kContactBatch, listed - k));
-      for (int l = 0; l < detail::kContactBatch; ++l) {
-        const std::int32_t q = touching_now[k + std::min(l, valid - 1)];
+    const double eval_start = omp_get_wtime();
+    {
+      // 1. Evaluation. List the pairs in contact without a branch per pair (which pairs of the
+      // list touch is unpredictable), then evaluate only those, in vectorised batches
+      // (contact_batch.hpp).
+      const auto a = static_cast<long long>(force_split_.eval_begin(member));
+      const auto b = static_cast<long long>(force_split_.eval_end(member));
+      const long long lo = pair_begin[a];
+      const long long hi = pair_begin[b];
+      long long listed = lo;
+      for (long long q = lo; q < hi; ++q) {
         const std::int32_t i = first[q];
         const std::int32_t j = second[q];
-        const Vec3 d = minimum_image(position[i] - position[j]);
-        const HertzHistoryParams& p = params[material[i] * nm + material[j]];
-        for (int c = 0; c < 3; ++c) {
-          batch.d[c][l] = d[c];
-          batch.velocity[c][l] = velocity[i][c] - velocity[j][c];
-          batch.spin_i[c][l] = spin[i][c];
-          batch.spin_j[c][l] = spin[j][c];
-          batch.xi[c][l] = xi[q][c];
+        const double rsum = radius[i] + radius[j];
+        const bool in_contact =
+            minimum_image(position[i] - position[j]).squaredNorm() < rsum * rsum;
+        // A contact just ended: rare, so one well-predicted branch (bitwise &, not &&, which
+        // would branch on in_contact first).
+        if ((touching[q] != 0) & !in_contact) {
+          touching[q] = 0;
+          xi[q].setZero();
         }
-        batch.radius_i[l] = radius[i];
-        batch.radius_j[l] = radius[j];
-        batch.mass[l] = contact_mass(mass[i], mass[j], body[i] < 0, body[j] < 0);
-        batch.youngs[l] = p.youngs_modulus;
-        batch.shear[l] = p.shear_modulus;
-        batch.damping[l] = p.damping_prefactor;
-        batch.friction[l] = p.friction;
-        batch.damping_ratio[l] = p.tangential_damping_ratio;
+        touching_now[listed] = static_cast<std::int32_t>(q);
+        listed += in_contact;
       }
-      detail::evaluate_contact_batch(batch, dt, update_history);
-      for (int l = 0; l < valid; ++l) {
-        const std::int32_t q = touching_now[k + l];
-        for (int c = 0; c < 3; ++c) {
-          xi[q][c] = batch.xi[c][l];
-          pair_force[q][c] = batch.force[c][l];
-          pair_torque_i[q][c] = batch.torque_i[c][l];
-          pair_torque_j[q][c] = batch.torque_j[c][l];
-        }
-        touching[q] = 1;
-        scalars[q] = {batch.overlap[l], batch.normal_force[l], batch.tangential_force2[l]};
-      }
-    }
-#pragma omp barrier
-
-    // 2. Sum each of this thread's particles' contacts in ascending partner id, which makes the
-    // bits independent of the thread count: first the incoming pairs (partners owned by earlier
-    // threads, ascending), then this thread's touching pairs in list order, which for a particle
-    // k runs through the pairs (a, k) by ascending a before the pairs (k, b) by ascending b. A
-    // pair's force on j is minus its force on i.
-    for (long long k = a; k < b; ++k) {
-      force_out[k].setZero();
-      torque_out[k].setZero();
-      from_free_out[k].setZero();
-    }
-    const auto add_to_second = [&](std::int32_t q) {
-      const std::int32_t i = first[q];
-      const std::int32_t j = second[q];
-      force_out[j] -= pair_force[q];
-      torque_out[j] += pair_torque_j[q];
-      if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
-    };
-    for (const std::int32_t q : incoming_pairs_[static_cast<std::size_t>(member)]) {
-      if (touching[q]) add_to_second(q);
-    }
-    for (long long k = lo; k < listed; ++k) {
-      const std::int32_t q = touching_now[k];
-      const std::int32_t i = first[q];
-      const std::int32_t j = second[q];
-      force_out[i] += pair_force[q];
-      torque_out[i] += pair_torque_i[q];
-      if ((body[i] >= 0) & (body[j] < 0)) from_free_out[i] += pair_force[q];
-      // A particle of another thread sums this pair as incoming.
-      if (j < b) add_to_second(q);
-    }
-
-    // 3. Wall contacts in wall order, then gravity.
-    for (long long i = a; i < b; ++i) {
-      Vec3 force = force_out[i];
-      Vec3 torque = torque_out[i];
-      for (std::size_t k = 0; k < nw; ++k) {
-        const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
-        const Wall& w = walls[k];
-        const double gap = (position[i] - w.point).dot(w.normal);
-        if (gap >= radius[i]) {
-          if (wall_touching[slot]) {
-            wall_touching[slot] = 0;
-            wall_xi[slot].setZero();
+      eval_listed_[static_cast<std::size_t>(member)] = listed;
+      // Batches of touching pairs; the last one is padded by repeating its final pair.
+      detail::ContactBatch batch;
+      for (long long k = lo; k < listed; k += detail::kContactBatch) {
+        const int valid = static_cast<int>(std::min<long long>(detail::kContactBatch, listed - k));
+        for (int l = 0; l < detail::kContactBatch; ++l) {
+          const std::int32_t q = touching_now[k + std::min(l, valid - 1)];
+          const std::int32_t i = first[q];
+          const std::int32_t j = second[q];
+          const Vec3 d = minimum_image(position[i] - position[j]);
+          const HertzHistoryParams& p = params[material[i] * nm + material[j]];
+          for (int c = 0; c < 3; ++c) {
+            batch.d[c][l] = d[c];
+            batch.velocity[c][l] = velocity[i][c] - velocity[j][c];
+            batch.spin_i[c][l] = spin[i][c];
+            batch.spin_j[c][l] = spin[j][c];
+            batch.xi[c][l] = xi[q][c];
           }
-          continue;
+          batch.radius_i[l] = radius[i];
+          batch.radius_j[l] = radius[j];
+          batch.mass[l] = contact_mass(mass[i], mass[j], body[i] < 0, body[j] < 0);
+          batch.youngs[l] = p.youngs_modulus;
+          batch.shear[l] = p.shear_modulus;
+          batch.damping[l] = p.damping_prefactor;
+          batch.friction[l] = p.friction;
+          batch.damping_ratio[l] = p.tangential_damping_ratio;
         }
-        ContactKinematics c;
-        c.normal = w.normal;
-        c.overlap = radius[i] - gap;
-        const double ai = radius[i] - 0.5 * c.overlap;
-        c.velocity = velocity[i];
-        c.spin_velocity = c.normal.cross(ai * spin[i]);
-        c.radius = radius[i];
-        c.mass = mass[i];
-        const ContactForce f = evaluate_hertz_history(wall_params[k * nm + material[i]], c, dt,
-                                                      update_history, wall_xi[slot]);
-        wall_touching[slot] = 1;
-        wall_scalars[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
-        wall_force[slot] = f.force;
-        force += f.force;
-        torque -= ai * c.normal.cross(f.tangential);
+        detail::evaluate_contact_batch(batch, dt, update_history);
+        for (int l = 0; l < valid; ++l) {
+          const std::int32_t q = touching_now[k + l];
+          for (int c = 0; c < 3; ++c) {
+            xi[q][c] = batch.xi[c][l];
+            pair_force[q][c] = batch.force[c][l];
+            pair_torque_i[q][c] = batch.torque_i[c][l];
+            pair_torque_j[q][c] = batch.torque_j[c][l];
+          }
+          touching[q] = 1;
+          scalars[q] = {batch.overlap[l], batch.normal_force[l], batch.tangential_force2[l]};
+        }
       }
-      if (body[i] < 0) force += mass[i] * gravity;
-      force_out[i] = force;
-      torque_out[i] = torque;
+
+      // The block's wall contacts, into their slots.
+      for (long long i = a; i < b; ++i) {
+        for (std::size_t k = 0; k < nw; ++k) {
+          const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
+          const Wall& w = walls[k];
+          const double gap = (position[i] - w.point).dot(w.normal);
+          if (gap >= radius[i]) {
+            if (wall_touching[slot]) {
+              wall_touching[slot] = 0;
+              wall_xi[slot].setZero();
+            }
+            continue;
+          }
+          ContactKinematics c;
+          c.normal = w.normal;
+          c.overlap = radius[i] - gap;
+          const double ai = radius[i] - 0.5 * c.overlap;
+          c.velocity = velocity[i];
+          c.spin_velocity = c.normal.cross(ai * spin[i]);
+          c.radius = radius[i];
+          c.mass = mass[i];
+          const ContactForce f = evaluate_hertz_history(wall_params[k * nm + material[i]], c, dt,
+                                                        update_history, wall_xi[slot]);
+          wall_touching[slot] = 1;
+          wall_scalars[slot] = {c.overlap, f.normal, f.tangential.squaredNorm()};
+          wall_force[slot] = f.force;
+          wall_torque[slot] = -(ai * c.normal.cross(f.tangential));
+        }
+      }
     }
+    const double eval_end = omp_get_wtime();
+#pragma omp barrier
+    const double sum_start = omp_get_wtime();
+    {
+      // 2. Sums, in ascending partner id, which makes the bits independent of the thread count
+      // and the blocks: first the incoming pairs (ascending), then the block's touching pairs in
+      // list order, which for a particle k runs through the pairs (a, k) by ascending a before
+      // the pairs (k, b) by ascending b. A pair's force on j is minus its force on i.
+      const auto a = static_cast<long long>(force_split_.sum_begin(member));
+      const auto b = static_cast<long long>(force_split_.sum_end(member));
+      for (long long k = a; k < b; ++k) {
+        force_out[k].setZero();
+        torque_out[k].setZero();
+        from_free_out[k].setZero();
+      }
+      const auto add_to_second = [&](std::int32_t q) {
+        const std::int32_t i = first[q];
+        const std::int32_t j = second[q];
+        force_out[j] -= pair_force[q];
+        torque_out[j] += pair_torque_j[q];
+        if ((body[j] >= 0) & (body[i] < 0)) from_free_out[j] -= pair_force[q];
+      };
+      for (const std::int32_t q : force_split_.incoming(member)) {
+        if (touching[q]) add_to_second(q);
+      }
+      // The block's touching pairs are in the touching lists of the evaluation blocks that
+      // overlap it: those entries of each list (ascending) whose pair lies in the block's range.
+      for (int t = 0; t < team; ++t) {
+        const auto from = std::max(a, static_cast<long long>(force_split_.eval_begin(t)));
+        const auto to = std::min(b, static_cast<long long>(force_split_.eval_end(t)));
+        if (from >= to) continue;
+        const std::int32_t* const list_begin =
+            touching_now + pair_begin[force_split_.eval_begin(t)];
+        const std::int32_t* const list_end =
+            touching_now + eval_listed_[static_cast<std::size_t>(t)];
+        const std::int32_t* const own_begin =
+            std::lower_bound(list_begin, list_end, pair_begin[from]);
+        const std::int32_t* const own_end = std::lower_bound(own_begin, list_end, pair_begin[to]);
+        for (const std::int32_t* it = own_begin; it != own_end; ++it) {
+          const std::int32_t q = *it;
+          const std::int32_t i = first[q];
+          const std::int32_t j = second[q];
+          force_out[i] += pair_force[q];
+          torque_out[i] += pair_torque_i[q];
+          if ((body[i] >= 0) & (body[j] < 0)) from_free_out[i] += pair_force[q];
+          // A particle of a later block sums this pair as incoming.
+          if (j < b) add_to_second(q);
+        }
+      }
+      // Wall contacts in wall order, then gravity.
+      for (long long i = a; i < b; ++i) {
+        for (std::size_t k = 0; k < nw; ++k) {
+          const std::size_t slot = static_cast<std::size_t>(i) * nw + k;
+          if (!wall_touching[slot]) continue;
+          force_out[i] += wall_force[slot];
+          torque_out[i] += wall_torque[slot];
+        }
+        if (body[i] < 0) force_out[i] += mass[i] * gravity;
+      }
+    }
+    force_split_.record(member, eval_end - eval_start, omp_get_wtime() - sum_start);
   }
   sum_body_forces();
 }

@@ -165,10 +165,11 @@ void World::update_neighbors(bool force_rebuild) {
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
-  partition_team_ = 0;
+  force_split_.invalidate();
   pair_scalars_.resize(pairs);
   touching_pairs_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());
+  wall_torque_.resize(particles_.size() * walls_.size());
   if (old_pair_begin_.size() != particles_.size() + 1) return;  // first build
   const std::int32_t* begin = neighbors_.pair_begin().data();
   const std::int32_t* second = neighbors_.second().data();

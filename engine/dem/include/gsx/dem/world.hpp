@@ -26,6 +26,7 @@
 #include "gsx/dem/box.hpp"
 #include "gsx/dem/contact_history.hpp"
 #include "gsx/dem/equivalent_properties.hpp"
+#include "gsx/dem/force_split.hpp"
 #include "gsx/dem/material.hpp"
 #include "gsx/dem/neighbor_list.hpp"
 #include "gsx/dem/particles.hpp"
@@ -118,9 +119,6 @@ class World {
   void wrap_free_particles();
   void place_members();
   void sum_body_forces();
-  // Splits the particles among compute_forces' `team` threads (block_begin_) and lists each
-  // thread's incoming pairs.
-  void partition_particles(int team);
 
   MaterialTable materials_;
   WorldParams params_;
@@ -141,13 +139,11 @@ class World {
   std::vector<Vec3> pair_torque_i_;
   std::vector<Vec3> pair_torque_j_;
   std::vector<ContactScalars> pair_scalars_;
-  std::vector<std::int32_t> touching_pairs_;  // scratch of compute_forces: pairs in contact
-  // Per thread of compute_forces: its first particle (block_begin_, one more entry at the end),
-  // and the pairs whose second particle it owns but not the first, ascending; for a team of
-  // partition_team_ threads (0: to be partitioned after a rebuild).
-  std::vector<std::size_t> block_begin_;
-  std::vector<std::vector<std::int32_t>> incoming_pairs_;
-  int partition_team_ = 0;
+  // Scratch of compute_forces: the pairs in contact, listed by each evaluation block from its
+  // first pair on.
+  std::vector<std::int32_t> touching_pairs_;
+  ForceSplit force_split_;              // compute_forces' blocks of particles per thread
+  std::vector<long long> eval_listed_;  // per evaluation block: end of its touching pairs
   // The previous list's history, kept across a rebuild to hand it over by (i, j).
   std::vector<std::int32_t> old_second_, old_pair_begin_;
   std::vector<Vec3> old_xi_;
@@ -156,7 +152,8 @@ class World {
   std::vector<Vec3> wall_xi_;
   std::vector<std::uint8_t> wall_touching_;
   std::vector<ContactScalars> wall_scalars_;
-  std::vector<Vec3> wall_force_;  // on the particle
+  std::vector<Vec3> wall_force_;   // on the particle
+  std::vector<Vec3> wall_torque_;  // on the particle
   // Per particle: contact force from free grains (members only).
   std::vector<Vec3> force_from_free_;
   std::vector<ContactHistoryEntry> pending_history_;
