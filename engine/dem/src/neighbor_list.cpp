@@ -133,19 +133,4 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
   ++builds_;
 }
 
-bool NeighborList::needs_rebuild(const Particles& particles, const Box& box, int threads) const {
-  if (builds_ == 0 || position_at_build_.size() != particles.size()) return true;
-  const double limit = 0.25 * skin_ * skin_;
-  const long long count = static_cast<long long>(particles.size());
-  double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max      \
-                                                    : worst) \
-    num_threads(threads) if (count >= 512)
-  for (long long i = 0; i < count; ++i) {
-    const Vec3 d = box.minimum_image(particles.position[i] - position_at_build_[i]);
-    worst = std::max(worst, d.squaredNorm());
-  }
-  return worst > limit;
-}
-
 }  // namespace gsx::dem

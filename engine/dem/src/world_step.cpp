@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "gsx/dem/world.hpp"
 
@@ -25,9 +26,8 @@ inline void wrap_coordinate(double& x, double lo, double hi, std::int32_t& image
 
 void World::step() {
   if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
-  kick_drift_wrap();  // steps 1-3
-  place_members();
-  update_neighbors(false);
+  const double moved_squared = kick_drift_place();  // steps 1-4
+  update_neighbors(neighbors_.needs_rebuild(moved_squared, particles_.size()));
   compute_forces(true);
   records_valid_ = true;
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
@@ -54,11 +54,22 @@ void World::kick_bodies() {
   }
 }
 
-// Half-kick, drift and periodic wrap, fused per particle (each particle's three updates are
-// independent of every other particle's, so this is the documented order).
-void World::kick_drift_wrap() {
-  const double h = 0.5 * params_.timestep;
+// Steps 1-4 in one pass over the particles (each particle's updates are independent of every
+// other particle's, and the bodies', which come first, of the particles'), measuring on the way
+// the largest squared displacement since the neighbour list was built.
+double World::kick_drift_place() {
+  kick_bodies();
   const double dt = params_.timestep;
+  for (RigidBody& b : bodies_) {
+    for (int a = 0; a < 3; ++a) {
+      if (b.motion[a] == AxisMotion::kFixed) {
+        b.velocity[a] = 0;
+      } else {
+        b.position[a] += dt * b.velocity[a];
+      }
+    }
+  }
+  const double h = 0.5 * params_.timestep;
   const Box box = params_.box;
   Vec3* const x = particles_.position.data();
   Vec3* const v = particles_.velocity.data();
@@ -70,30 +81,47 @@ void World::kick_drift_wrap() {
   const std::int32_t* const body = particles_.body.data();
   std::array<std::int32_t, 3>* const image = particles_.image.data();
   const long long n = static_cast<long long>(particles_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
-  for (long long i = 0; i < n; ++i) {
-    if (body[i] >= 0) continue;
-    v[i] += (h / m[i]) * f[i];
-    w[i] += (h / inertia[i]) * t[i];
-    x[i] += dt * v[i];
-    for (int a = 0; a < 3; ++a) {
-      if (box.periodic[a]) wrap_coordinate(x[i][a], box.lo[a], box.hi[a], image[i][a]);
-    }
-  }
-  kick_bodies();
-  for (RigidBody& b : bodies_) {
-    for (int a = 0; a < 3; ++a) {
-      if (b.motion[a] == AxisMotion::kFixed) {
-        b.velocity[a] = 0;
-      } else {
-        b.position[a] += dt * b.velocity[a];
+  // Not built for these particles: the list is due anyway.
+  const bool measure = !neighbors_.needs_rebuild(0.0, particles_.size());
+  double largest = 0;
+#pragma omp parallel num_threads(threads_) if (n >= 512)
+  {
+    double moved = 0;
+#pragma omp for schedule(static) nowait
+    for (long long i = 0; i < n; ++i) {
+      if (body[i] >= 0) continue;
+      v[i] += (h / m[i]) * f[i];
+      w[i] += (h / inertia[i]) * t[i];
+      x[i] += dt * v[i];
+      for (int a = 0; a < 3; ++a) {
+        if (box.periodic[a]) wrap_coordinate(x[i][a], box.lo[a], box.hi[a], image[i][a]);
+      }
+      if (measure) {
+        moved = std::max(moved,
+                         neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i], box));
       }
     }
+    for (const RigidBody& b : bodies_) {
+      const long long members = static_cast<long long>(b.members.size());
+#pragma omp for schedule(static) nowait
+      for (long long k = 0; k < members; ++k) {
+        const std::int32_t i = b.members[static_cast<std::size_t>(k)];
+        place_member(b, static_cast<std::size_t>(k));
+        if (measure) {
+          moved = std::max(moved,
+                           neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i], box));
+        }
+      }
+    }
+#pragma omp critical
+    largest = std::max(largest, moved);
   }
+  return measure ? largest : std::numeric_limits<double>::infinity();
 }
 
 // The second half-kick; members take their body's new velocity.
 void World::half_kick() {
+  kick_bodies();
   const double h = 0.5 * params_.timestep;
   Vec3* const v = particles_.velocity.data();
   Vec3* const w = particles_.angular_velocity.data();
@@ -102,16 +130,16 @@ void World::half_kick() {
   const double* const m = particles_.mass.data();
   const double* const inertia = particles_.inertia.data();
   const std::int32_t* const body = particles_.body.data();
+  const RigidBody* const bodies = bodies_.data();
   const long long n = static_cast<long long>(particles_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
   for (long long i = 0; i < n; ++i) {
-    if (body[i] >= 0) continue;
+    if (body[i] >= 0) {
+      v[i] = bodies[body[i]].velocity;
+      continue;
+    }
     v[i] += (h / m[i]) * f[i];
     w[i] += (h / inertia[i]) * t[i];
-  }
-  kick_bodies();
-  for (const RigidBody& b : bodies_) {
-    for (std::int32_t i : b.members) v[i] = b.velocity;
   }
 }
 
@@ -126,33 +154,36 @@ void World::wrap_free_particles() {
   }
 }
 
-void World::place_members() {
+// Member k of body b: x = wrap(X + offset) (its image counter from the wrap), v = V, w = 0.
+void World::place_member(const RigidBody& b, std::size_t k) {
   const Box& box = params_.box;
   Particles& p = particles_;
+  const std::int32_t i = b.members[k];
+  Vec3 x = b.position + b.member_offsets[k];
+  std::array<std::int32_t, 3> image{0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    if (!box.periodic[a]) continue;
+    const double l = box.hi[a] - box.lo[a];
+    const double c = std::floor((x[a] - box.lo[a]) / l);
+    x[a] -= c * l;
+    if (x[a] >= box.hi[a]) x[a] -= l;
+    if (x[a] < box.lo[a]) x[a] = box.lo[a];
+    image[a] = static_cast<std::int32_t>(c);
+  }
+  p.position[i] = x;
+  p.image[i] = image;
+  p.velocity[i] = b.velocity;
+  p.angular_velocity[i].setZero();
+}
+
+void World::place_members() {
   for (const RigidBody& b : bodies_) {
-    for (std::size_t m = 0; m < b.members.size(); ++m) {
-      const std::int32_t i = b.members[m];
-      Vec3 x = b.position + b.member_offsets[m];
-      std::array<std::int32_t, 3> image{0, 0, 0};
-      for (int a = 0; a < 3; ++a) {
-        if (!box.periodic[a]) continue;
-        const double l = box.hi[a] - box.lo[a];
-        const double k = std::floor((x[a] - box.lo[a]) / l);
-        x[a] -= k * l;
-        if (x[a] >= box.hi[a]) x[a] -= l;
-        if (x[a] < box.lo[a]) x[a] = box.lo[a];
-        image[a] = static_cast<std::int32_t>(k);
-      }
-      p.position[i] = x;
-      p.image[i] = image;
-      p.velocity[i] = b.velocity;
-      p.angular_velocity[i].setZero();
-    }
+    for (std::size_t k = 0; k < b.members.size(); ++k) place_member(b, k);
   }
 }
 
-void World::update_neighbors(bool force_rebuild) {
-  if (!force_rebuild && !neighbors_.needs_rebuild(particles_, params_.box, threads_)) return;
+void World::update_neighbors(bool rebuild) {
+  if (!rebuild) return;
   // Keep the old list's history to hand it over.
   old_second_ = neighbors_.second();
   old_pair_begin_ = neighbors_.pair_begin();

@@ -85,21 +85,31 @@ TEST(NeighborList, ParticlesOutsideAClosedBoxAreStillFound) {
   EXPECT_EQ(list.pair_count(), brute_force(p, box, 0.02).size());
 }
 
+bool needs_rebuild(const NeighborList& list, const Particles& p, const Box& box) {
+  double largest = 0;
+  if (list.builds() > 0) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      largest = std::max(largest, list.squared_displacement(i, p.position[i], box));
+    }
+  }
+  return list.needs_rebuild(largest, p.size());
+}
+
 TEST(NeighborList, RebuildCriterionIsHalfTheSkinWithWrap) {
   Box box{{0, 0, 0}, {2.0, 1.0, 1.0}, {true, false, false}};
   Particles p = random_particles(50, box, 11);
   NeighborList list;
-  EXPECT_TRUE(list.needs_rebuild(p, box, 1));
+  EXPECT_TRUE(needs_rebuild(list, p, box));
   list.build(p, box, 0.02, 1);
-  EXPECT_FALSE(list.needs_rebuild(p, box, 1));
+  EXPECT_FALSE(needs_rebuild(list, p, box));
   p.position[3].y() += 0.0099;
-  EXPECT_FALSE(list.needs_rebuild(p, box, 1));
+  EXPECT_FALSE(needs_rebuild(list, p, box));
   p.position[3].y() += 0.0002;
-  EXPECT_TRUE(list.needs_rebuild(p, box, 1));
+  EXPECT_TRUE(needs_rebuild(list, p, box));
   // A wrap across x is not a displacement.
   list.build(p, box, 0.02, 1);
   p.position[4].x() += (p.position[4].x() < 1.0 ? 2.0 : -2.0) + 0.001;
-  EXPECT_FALSE(list.needs_rebuild(p, box, 1));
+  EXPECT_FALSE(needs_rebuild(list, p, box));
 }
 
 }  // namespace

@@ -15,8 +15,17 @@ class NeighborList {
  public:
   // Builds the list with `threads` OpenMP threads (the result does not depend on it).
   void build(const Particles& particles, const Box& box, double skin, int threads);
-  // True when some particle moved more than skin / 2 since the last build (or never built).
-  bool needs_rebuild(const Particles& particles, const Box& box, int threads) const;
+  // The squared distance particle i moved since the last build if it is now at x (minimum
+  // image: a wrap is not a move). For the integrator's loop, which knows the positions first.
+  double squared_displacement(std::size_t i, const Vec3& x, const Box& box) const {
+    return box.minimum_image(x - position_at_build_[i]).squaredNorm();
+  }
+  // True when the largest squared displacement of the n particles since the last build exceeds
+  // (skin / 2)^2, or the list was never built for n particles.
+  bool needs_rebuild(double largest_squared_displacement, std::size_t n) const {
+    return builds_ == 0 || position_at_build_.size() != n ||
+           largest_squared_displacement > 0.25 * skin_ * skin_;
+  }
 
   std::size_t pair_count() const { return first_.size(); }
   const std::vector<std::int32_t>& first() const { return first_; }    // i of each pair

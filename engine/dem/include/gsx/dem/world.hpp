@@ -110,13 +110,14 @@ class World {
   void prepare();
   void validate() const;
   void build_pair_params();
-  void update_neighbors(bool force_rebuild);
+  void update_neighbors(bool rebuild);  // rebuilds the list, handing the history over
   void apply_pending_history();
   void compute_forces(bool update_history);
-  void kick_drift_wrap();
+  double kick_drift_place();  // steps 1-4; returns the largest squared move since the list build
   void half_kick();
   void kick_bodies();
   void wrap_free_particles();
+  void place_member(const RigidBody& b, std::size_t k);
   void place_members();
   void sum_body_forces();
 
