@@ -43,29 +43,29 @@ void expect_identical(const World& a, const World& b) {
 
 constexpr int kSteps = 600;
 
-TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
+// Runs the dense scene with 1 and with `threads` threads, expects the same bits, and returns
+// the one-thread world.
+World run_and_compare_with_one_thread(int threads) {
   World one = dense_world(1, 10e-6);
-  World two = dense_world(2, 10e-6);
+  World other = dense_world(threads, 10e-6);
   one.initialize();
-  two.initialize();
-  ASSERT_EQ(two.threads(), 2);
+  other.initialize();
+  EXPECT_EQ(other.threads(), threads);
   one.run(kSteps);
-  two.run(kSteps);
+  other.run(kSteps);
+  expect_identical(one, other);
+  return one;
+}
+
+TEST(Determinism, OneAndTwoThreadsAreBitIdentical) {
+  const World one = run_and_compare_with_one_thread(2);
   EXPECT_GT(one.contacts().size(), 500u);  // a contact-rich scene
-  expect_identical(one, two);
 }
 
 // Three threads on two cores: the threads' blocks follow their measured speed (force_split.hpp),
 // so they differ from run to run and between the two phases; the bits must not.
 TEST(Determinism, OneAndThreeThreadsAreBitIdentical) {
-  World one = dense_world(1, 10e-6);
-  World three = dense_world(3, 10e-6);
-  one.initialize();
-  three.initialize();
-  ASSERT_EQ(three.threads(), 3);
-  one.run(kSteps);
-  three.run(kSteps);
-  expect_identical(one, three);
+  run_and_compare_with_one_thread(3);
 }
 
 TEST(Determinism, IndependentOfNeighbourRebuildTiming) {

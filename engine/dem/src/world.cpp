@@ -188,14 +188,14 @@ void World::initialize() {
   prepare();
   wrap_free_particles();
   place_members();
-  update_neighbors(true);
+  rebuild_neighbors();
   compute_forces(false);
   records_valid_ = true;
 }
 
 void World::resume() {
   prepare();
-  update_neighbors(true);
+  rebuild_neighbors();
   apply_pending_history();
   records_valid_ = false;
 }

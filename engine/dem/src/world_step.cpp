@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "gsx/dem/world.hpp"
 
@@ -27,7 +26,7 @@ inline void wrap_coordinate(double& x, double lo, double hi, std::int32_t& image
 void World::step() {
   if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
   const double moved_squared = kick_drift_place();  // steps 1-4
-  update_neighbors(neighbors_.needs_rebuild(moved_squared, particles_.size()));
+  if (neighbors_.needs_rebuild(moved_squared, particles_.size())) rebuild_neighbors();
   compute_forces(true);
   records_valid_ = true;
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
@@ -81,8 +80,8 @@ double World::kick_drift_place() {
   const std::int32_t* const body = particles_.body.data();
   std::array<std::int32_t, 3>* const image = particles_.image.data();
   const long long n = static_cast<long long>(particles_.size());
-  // Not built for these particles: the list is due anyway.
-  const bool measure = !neighbors_.needs_rebuild(0.0, particles_.size());
+  // Not built for these particles: the list is due anyway, and nothing is measured.
+  const bool measure = neighbors_.built_for(particles_.size());
   double largest = 0;
 #pragma omp parallel num_threads(threads_) if (n >= 512)
   {
@@ -116,7 +115,7 @@ double World::kick_drift_place() {
 #pragma omp critical
     largest = std::max(largest, moved);
   }
-  return measure ? largest : std::numeric_limits<double>::infinity();
+  return largest;
 }
 
 // The second half-kick; members take their body's new velocity.
@@ -182,8 +181,7 @@ void World::place_members() {
   }
 }
 
-void World::update_neighbors(bool rebuild) {
-  if (!rebuild) return;
+void World::rebuild_neighbors() {
   // Keep the old list's history to hand it over.
   old_second_ = neighbors_.second();
   old_pair_begin_ = neighbors_.pair_begin();

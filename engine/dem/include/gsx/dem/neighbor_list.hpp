@@ -23,9 +23,9 @@ class NeighborList {
   // True when the largest squared displacement of the n particles since the last build exceeds
   // (skin / 2)^2, or the list was never built for n particles.
   bool needs_rebuild(double largest_squared_displacement, std::size_t n) const {
-    return builds_ == 0 || position_at_build_.size() != n ||
-           largest_squared_displacement > 0.25 * skin_ * skin_;
+    return !built_for(n) || largest_squared_displacement > 0.25 * skin_ * skin_;
   }
+  bool built_for(std::size_t n) const { return builds_ > 0 && position_at_build_.size() == n; }
 
   std::size_t pair_count() const { return first_.size(); }
   const std::vector<std::int32_t>& first() const { return first_; }    // i of each pair

@@ -110,10 +110,11 @@ class World {
   void prepare();
   void validate() const;
   void build_pair_params();
-  void update_neighbors(bool rebuild);  // rebuilds the list, handing the history over
+  void rebuild_neighbors();  // a new list; the history is handed over by (i, j)
   void apply_pending_history();
   void compute_forces(bool update_history);
-  double kick_drift_place();  // steps 1-4; returns the largest squared move since the list build
+  double
+  kick_drift_place();  // steps 1-4; the largest squared move since the list build (0 if none)
   void half_kick();
   void kick_bodies();
   void wrap_free_particles();
