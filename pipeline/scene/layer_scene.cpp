@@ -120,9 +120,10 @@ void parse_loading(JsonReader& in, const json& l, const std::string& path, Layer
 
 void parse_consolidation(JsonReader& in, const json& c, const std::string& path, LayerScene& out) {
   if (!in.object(c, path)) return;
-  in.no_unknown_keys(c, path,
-                     {"compression_speed", "kinetic_energy_tolerance", "plate_speed_tolerance",
-                      "force_tolerance", "check_interval", "consecutive_checks", "max_duration"});
+  in.no_unknown_keys(
+      c, path,
+      {"compression_speed", "kinetic_energy_tolerance", "plate_speed_tolerance", "force_tolerance",
+       "check_interval", "consecutive_checks", "max_duration", "friction"});
   dem::ConsolidationParams& p = out.consolidation;
   const std::pair<const char*, std::pair<std::string_view, double*>> fields[] = {
       {"compression_speed", {"m/s", &p.compression_speed}},
@@ -140,6 +141,11 @@ void parse_consolidation(JsonReader& in, const json& c, const std::string& path,
     const auto n = whole_number(in, *v, child(path, "consecutive_checks"));
     if (n && *n == 0) in.problem(child(path, "consecutive_checks"), "must be >= 1");
     if (n) p.consecutive_checks = static_cast<int>(*n);
+  }
+  double friction = 0;
+  if (read(in, c, path, "friction", "", friction)) {
+    positive(in, child(path, "friction"), friction, true);
+    p.friction = friction;
   }
 }
 

@@ -46,6 +46,7 @@ dem::ConsolidationParams consolidation_params(const json& p) {
   params.check_interval = c["check_interval"].get<double>();
   params.consecutive_checks = c["consecutive_checks"].get<int>();
   params.max_duration = c["max_duration"].get<double>();
+  if (c.contains("friction")) params.friction = c["friction"].get<double>();
   params.sample_interval = p["sample_interval"].get<double>();
   return params;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gsx/dem/layer.hpp"
+#include "gsx/dem/world.hpp"
 
 namespace gsx::dem {
 namespace {
@@ -60,6 +61,31 @@ TEST(LayerShear, ConstantForceLoadIsHeldOnAverage) {
   const ShearRecord r = shear(layer, 0.05, 20e-6);
   ASSERT_GT(r.rows.size(), 100u);
   EXPECT_NEAR(r.mean(&LayerSample::normal_force, 0), 0.3, 0.02 * 0.3);
+}
+
+// Consolidating without friction lets the grains slide into a denser pack (towards the random
+// close packing); the pair's friction is back for the shear, and no contact keeps history.
+TEST(LayerShear, FrictionlessConsolidationPacksDenserAndRestoresTheFriction) {
+  const LayerLoad load;  // constant_pressure, 500 kPa
+  ShearedLayer frictional = ShearedLayer::pack(ci_layer(200, 1.2e-3), 1);
+  const ConsolidationResult with_friction = frictional.consolidate(load, ConsolidationParams{});
+  ShearedLayer frictionless = ShearedLayer::pack(ci_layer(200, 1.2e-3), 1);
+  ConsolidationParams params;
+  params.friction = 0.0;
+  const ConsolidationResult without = frictionless.consolidate(load, params);
+  ASSERT_TRUE(with_friction.reached);
+  ASSERT_TRUE(without.reached);
+  EXPECT_LT(without.final_state.porosity, with_friction.final_state.porosity - 0.01);
+  EXPECT_GT(without.final_state.coordination, with_friction.final_state.coordination + 0.5);
+  const World& world = frictionless.world();
+  EXPECT_EQ(world.materials().pair(0, 0).friction, 0.5);
+  EXPECT_EQ(world.pair_params(0, 0).friction, 0.5);
+  for (const ContactHistoryEntry& e : world.contact_history()) {
+    ASSERT_EQ(e.xi, Vec3::Zero()) << e.i << "-" << e.j;
+  }
+  // The shear then meets the grains' friction.
+  const ShearRecord r = shear(frictionless, 0.05, 20e-6);
+  EXPECT_GT(r.rows.back().mu, 0.05);
 }
 
 TEST(LayerShearSlow, HoldsTheNormalStressAndMuSettlesInAPlausibleRange) {

@@ -33,6 +33,8 @@ void validate(const ConsolidationParams& p) {
   require(p.consecutive_checks >= 1, "consolidation.consecutive_checks", "must be >= 1");
   require(p.max_duration > 0, "consolidation.max_duration", "must be > 0");
   require(p.sample_interval >= 0, "consolidation.sample_interval", "must be >= 0");
+  require(!p.friction || (*p.friction >= 0 && std::isfinite(*p.friction)), "consolidation.friction",
+          "must be >= 0");
 }
 
 void validate(const ShearParams& p) {
@@ -134,6 +136,9 @@ ConsolidationResult ShearedLayer::consolidate(const LayerLoad& load,
   World& world = *s.world;
   RigidBody& top = world.mutable_bodies()[detail::kTopPlate];
   top.velocity = Vec3(0, -params.compression_speed, 0);
+  if (params.friction) {
+    world.set_pair_friction(detail::kGrainMaterial, detail::kGrainMaterial, *params.friction);
+  }
   s.phase = LayerPhase::kCompressing;
   s.consolidation_start_step = world.step_count();
   s.consecutive_checks_met = 0;
@@ -171,6 +176,9 @@ ConsolidationResult ShearedLayer::consolidate(const LayerLoad& load,
     if (result.reached || step - s.consolidation_start_step >= max_steps) {
       s.phase = LayerPhase::kConsolidated;
     }
+  }
+  if (params.friction) {
+    world.set_pair_friction(detail::kGrainMaterial, detail::kGrainMaterial, s.spec.friction);
   }
   result.steps = world.step_count() - s.consolidation_start_step;
   result.final_state = sample();

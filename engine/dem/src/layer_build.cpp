@@ -76,7 +76,7 @@ ShearedLayer ShearedLayer::pack(const LayerSpec& spec, int threads) {
   const SpherePacking top = make_plate_grains(plate);
 
   MaterialTable materials;
-  const int glass = materials.add_material("grain", spec.grain);
+  const int glass = materials.add_material("grain", spec.grain);  // detail::kGrainMaterial
   materials.set_pair(glass, glass, {spec.restitution, spec.friction});
   WorldParams params;
   params.box.lo = Vec3(0, -spec.d_max, 0);

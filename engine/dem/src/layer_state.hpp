@@ -12,6 +12,7 @@ namespace gsx::dem::detail {
 
 inline constexpr int kBottomPlate = 0;
 inline constexpr int kTopPlate = 1;
+inline constexpr int kGrainMaterial = 0;  // gouge, plate grains and z walls: the only material
 
 // Translational + rotational kinetic energy of particle i.
 inline double grain_kinetic_energy(const Particles& p, std::size_t i) {

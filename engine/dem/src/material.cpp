@@ -46,6 +46,16 @@ void MaterialTable::set_pair(int a, int b, const PairCoefficients& c) {
   pairs_[b * size() + a] = c;
 }
 
+void MaterialTable::set_friction(int a, int b, double friction) {
+  PairCoefficients c = pair(a, b);
+  if (!(friction >= 0) || !std::isfinite(friction)) {
+    throw ConfigError("pair \"" + names_[a] + "\"-\"" + names_[b] + "\": friction must be >= 0");
+  }
+  c.friction = friction;
+  pairs_[a * size() + b] = c;
+  pairs_[b * size() + a] = c;
+}
+
 std::optional<int> MaterialTable::find(std::string_view name) const {
   for (int i = 0; i < size(); ++i) {
     if (names_[i] == name) return i;

@@ -163,6 +163,11 @@ void World::build_pair_params() {
   }
 }
 
+void World::set_pair_friction(int a, int b, double friction) {
+  materials_.set_friction(a, b, friction);
+  if (initialized_) build_pair_params();
+}
+
 const HertzHistoryParams& World::pair_params(int a, int b) const {
   materials_.pair(a, b);  // throws naming the materials if missing
   return pair_params_.at(static_cast<std::size_t>(a * materials_.size() + b));

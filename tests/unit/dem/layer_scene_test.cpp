@@ -67,6 +67,12 @@ TEST_F(LayerSceneFiles, ParsesUnitsIntoTheEngineParameters) {
   EXPECT_DOUBLE_EQ(s.layer->load.normal_stress, 500e3);
   EXPECT_DOUBLE_EQ(s.layer->shear.drive_stiffness, 2000);
   EXPECT_DOUBLE_EQ(s.layer->shear_duration, 1e-4);
+  EXPECT_FALSE(s.layer->consolidation.friction.has_value());  // the pair's friction throughout
+  json frictionless = tiny_scene();
+  frictionless["layer"]["consolidation"]["friction"] = 0;
+  const LoadedScene f = load_scene_file(write(frictionless));
+  ASSERT_TRUE(f.layer->consolidation.friction.has_value());
+  EXPECT_EQ(*f.layer->consolidation.friction, 0.0);
 }
 
 TEST_F(LayerSceneFiles, ReportsEveryProblemWithItsPath) {
@@ -75,7 +81,9 @@ TEST_F(LayerSceneFiles, ReportsEveryProblemWithItsPath) {
   bad["layer"]["loading"] = {{"protocol", "constant_volume"}};
   bad["layer"]["shear"].erase("duration");
   bad["duration"] = "1 ms";
+  bad["layer"]["consolidation"]["friction"] = -0.1;
   const std::string text = problems(bad);
+  EXPECT_NE(text.find("/layer/consolidation/friction: must be >= 0"), std::string::npos) << text;
   EXPECT_NE(text.find("/layer/grains/colour: unknown key"), std::string::npos) << text;
   EXPECT_NE(text.find("/layer/loading/protocol"), std::string::npos) << text;
   EXPECT_NE(text.find("/layer/shear/duration"), std::string::npos) << text;

@@ -43,5 +43,18 @@ TEST(MaterialTable, RejectsBadValuesAndDuplicates) {
   EXPECT_FALSE(t.find("b").has_value());
 }
 
+TEST(MaterialTable, ReplacesTheFrictionOfAPairThatHasAnEntry) {
+  MaterialTable t;
+  const int glass = t.add_material("glass", {65e9, 0.25, 2900});
+  const int steel = t.add_material("steel", {200e9, 0.3, 7800});
+  t.set_pair(glass, steel, {0.8, 0.4});
+  t.set_friction(steel, glass, 0.1);
+  EXPECT_DOUBLE_EQ(t.pair(glass, steel).friction, 0.1);
+  EXPECT_DOUBLE_EQ(t.pair(steel, glass).friction, 0.1);
+  EXPECT_DOUBLE_EQ(t.pair(glass, steel).restitution, 0.8);
+  EXPECT_THROW(t.set_friction(glass, steel, -0.1), ConfigError);
+  EXPECT_THROW(t.set_friction(glass, glass, 0.1), ConfigError);  // no entry
+}
+
 }  // namespace
 }  // namespace gsx::dem

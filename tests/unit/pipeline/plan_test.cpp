@@ -67,6 +67,25 @@ TEST(Plan, ChangingShearVelocityKeepsPackAndConsolidation) {
   }
 }
 
+TEST(Plan, ConsolidationFrictionChangesConsolidationOnAndOnlyWhenGiven) {
+  // Absent, it is not in the stage parameters (the keys of existing workdirs stay valid).
+  json d = testing::small_experiment();
+  const Plan before = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");
+  for (const auto& s : before.stages()) {
+    if (s.kind == StageKind::consolidate) {
+      EXPECT_FALSE(s.params["consolidation"].contains("friction"));
+    }
+  }
+  d["base"]["consolidation"]["friction"] = 0;
+  const Plan after = build_plan(experiment::parse_experiment(d.dump(), "b"), "v1");
+  for (const auto& s : after.stages()) {
+    EXPECT_EQ(before.find(s.key).has_value(), s.kind == StageKind::pack) << kind_name(s.kind);
+    if (s.kind == StageKind::consolidate) {
+      EXPECT_EQ(s.params["consolidation"]["friction"], 0);
+    }
+  }
+}
+
 TEST(Plan, ExtendingTheShearReusesFinishedSegments) {
   json d = testing::small_experiment();
   const Plan before = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");

@@ -8,6 +8,7 @@
 // grain centres lie in the plane y = 0, the top plate's above the gouge.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "gsx/dem/material.hpp"
 
@@ -67,6 +68,11 @@ struct ConsolidationParams {
   int consecutive_checks = 3;
   double max_duration = 0.05;  // s; consolidate() stops there and reports reached = false
   double sample_interval = 0;  // s between time-series rows during consolidation; 0: none
+  // Grain-grain and grain-plate friction while consolidating; unset: LayerSpec::friction. A lower
+  // value lets the grains slide into a denser pack (a common DEM practice: mu = 0 gives about
+  // the random close packing); LayerSpec::friction is restored when consolidation ends, before
+  // the shear, with no tangential history in the contacts if it was 0.
+  std::optional<double> friction;
 };
 
 // Shear: the top plate moves in x at `velocity` (displacement control), or, with a drive

@@ -30,6 +30,9 @@ class MaterialTable {
   // Sets the coefficients of the (unordered) pair a-b. Throws ConfigError if e is outside (0, 1]
   // or mu < 0, or if the pair is already set.
   void set_pair(int a, int b, const PairCoefficients& coefficients);
+  // Replaces the friction coefficient of the pair a-b, which must have an entry. Throws
+  // ConfigError if it has none or if mu < 0.
+  void set_friction(int a, int b, double friction);
 
   int size() const { return static_cast<int>(materials_.size()); }
   const Material& material(int index) const { return materials_.at(index); }

@@ -71,6 +71,10 @@ class World {
   // --- Running ---------------------------------------------------------------------------------
   void step();
   void run(std::uint64_t steps);
+  // Between steps: replaces the friction coefficient of the material pair a-b (which must have an
+  // entry) from the next force evaluation on. A sticking spring above the new cap mu |F_n| is
+  // truncated there, as any sliding contact. Throws ConfigError.
+  void set_pair_friction(int a, int b, double friction);
 
   // --- State (all of it: what a checkpoint writes) ---------------------------------------------
   const Particles& particles() const { return particles_; }
