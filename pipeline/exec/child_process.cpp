@@ -13,6 +13,14 @@
 
 namespace gsx::exec {
 
+sigset_t stop_signals() {
+  sigset_t set;
+  ::sigemptyset(&set);
+  ::sigaddset(&set, SIGTERM);
+  ::sigaddset(&set, SIGINT);
+  return set;
+}
+
 pid_t spawn_child(const std::vector<std::string>& argv, const std::filesystem::path& log_file,
                   int threads) {
   std::vector<char*> args;
@@ -37,14 +45,8 @@ pid_t spawn_child(const std::vector<std::string>& argv, const std::filesystem::p
     ::dup2(log_fd, STDOUT_FILENO);
     ::dup2(log_fd, STDERR_FILENO);
     ::setenv("OMP_NUM_THREADS", omp_threads.c_str(), 1);
-    // A stop (SIGTERM, SIGINT) stays pending across exec until the worker has its handlers
-    // (run_worker unblocks it): delivered while the child starts up, its default action would
-    // kill the stage before it could checkpoint.
-    sigset_t stop_signals;
-    ::sigemptyset(&stop_signals);
-    ::sigaddset(&stop_signals, SIGTERM);
-    ::sigaddset(&stop_signals, SIGINT);
-    ::sigprocmask(SIG_BLOCK, &stop_signals, nullptr);
+    const sigset_t stop = stop_signals();  // pending across exec until run_worker unblocks it
+    ::sigprocmask(SIG_BLOCK, &stop, nullptr);
     ::execv(args[0], args.data());
     ::_exit(127);
   }

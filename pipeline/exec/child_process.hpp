@@ -4,6 +4,7 @@
 // with the orchestrator (PR_SET_PDEATHSIG), and writes stdout and stderr to a log file.
 #include <sys/types.h>
 
+#include <csignal>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -18,6 +19,12 @@ struct ChildExit {
   double cpu_seconds = 0.0;  // user + system
   std::int64_t peak_memory_bytes = 0;
 };
+
+// SIGTERM and SIGINT, how the orchestrator asks a worker to stop. spawn_child starts the child
+// with them blocked, so that a stop asked for while it starts up stays pending (their default
+// action would kill the stage before it could checkpoint); the worker unblocks them once its
+// handlers are installed. Async-signal-safe.
+sigset_t stop_signals();
 
 // Throws std::runtime_error if the process cannot be started.
 pid_t spawn_child(const std::vector<std::string>& argv, const std::filesystem::path& log_file,

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <nlohmann/json.hpp>
 
+#include "exec/child_process.hpp"
 #include "exec/workdir.hpp"
 #include "util/atomic_file.hpp"
 
@@ -41,13 +42,10 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-  // The executor starts workers with these blocked (child_process.cpp), so that a stop asked for
-  // during start-up waits for the handlers; from here it reaches them.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  sigaddset(&stop_signals, SIGINT);
-  sigprocmask(SIG_UNBLOCK, &stop_signals, nullptr);
+  // Started with them blocked (spawn_child): a stop asked for during start-up reaches the
+  // handlers from here.
+  const sigset_t stop = stop_signals();
+  sigprocmask(SIG_UNBLOCK, &stop, nullptr);
 
   // One process per stage directory, even if two orchestrators were ever pointed at it.
   const int lock_fd =

@@ -117,8 +117,8 @@ class World {
   void rebuild_neighbors();  // a new list; the history is handed over by (i, j)
   void apply_pending_history();
   void compute_forces(bool update_history);
-  double
-  kick_drift_place();  // steps 1-4; the largest squared move since the list build (0 if none)
+  // Steps 1-4; returns the largest squared move since the list build (0 if none).
+  double kick_drift_place();
   void half_kick();
   void kick_bodies();
   void wrap_free_particles();
