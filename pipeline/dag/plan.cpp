@@ -3,16 +3,19 @@
 #include <cmath>
 #include <gsx/network/analysis_version.hpp>
 
+#include "layer/configuration_paths.hpp"
+#include "layer/layer_config.hpp"
+
 namespace gsx::dag {
 namespace {
 
 using nlohmann::json;
 
-json pick(const json& config, std::initializer_list<const char*> names) {
+// The parts of `config` that `paths`... name, nested as there.
+template <typename... Paths>
+json pick(const json& config, const Paths&... paths) {
   json out = json::object();
-  for (const char* name : names) {
-    if (config.contains(name)) out[name] = config[name];
-  }
+  (layer::pick_paths(config, paths, out), ...);
   return out;
 }
 
@@ -70,18 +73,14 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
   for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
     const json& c = experiment.runs[r].config;
     const int dem_threads = experiment.shear_threads;
-    const std::string pack = make(
-        StageKind::pack,
-        pick(c, {"material", "particles", "box", "plates", "seed", "timestep", "neighbour_skin"}),
-        {}, dem_threads, r, "pack");
-    json consolidate_params = pick(c, {"loading", "consolidation"});
-    consolidate_params["sample_interval"] = c["outputs"]["sample_interval"];
-    std::string previous = make(StageKind::consolidate, std::move(consolidate_params), {pack},
-                                dem_threads, r, "consolidate");
-    json shear_params = pick(c, {"outputs"});
-    shear_params["velocity"] = c["shear"]["velocity"];
-    shear_params["drive_stiffness"] = c["shear"]["drive_stiffness"];
-    shear_params["segment_displacement"] = c["shear"]["segment_displacement"];
+    const std::string pack =
+        make(StageKind::pack, pick(c, layer::kPackingPaths), {}, dem_threads, r, "pack");
+    std::string previous =
+        make(StageKind::consolidate, pick(c, layer::kLoadingPaths, layer::kConsolidationPaths),
+             {pack}, dem_threads, r, "consolidate");
+    // A segment's length sets its steps (stages/shear_stage.cpp).
+    constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
+    const json shear_params = pick(c, layer::kShearPaths, kSegment);
     std::vector<std::string> shear_keys;
     std::vector<std::string> analyze_keys;
     const std::size_t segments = shear_segment_count(c);

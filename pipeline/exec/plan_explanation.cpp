@@ -4,12 +4,16 @@
 #include <fmt/ranges.h>
 
 #include "dag/plan_format.hpp"
-#include "exec/manifest.hpp"
+#include "stages/manifest.hpp"
 #include "store/results_store.hpp"
 #include "util/json_diff.hpp"
 
 namespace gsx::exec {
 namespace {
+
+using stages::damaged_artifacts;
+using stages::Manifest;
+using stages::read_manifest;
 
 std::string why_not_done(const dag::Stage& stage, const experiment::Experiment& experiment,
                          store::ResultsStore* store, const std::string& physics_version,

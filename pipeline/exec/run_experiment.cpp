@@ -13,15 +13,20 @@
 
 #include "dag/plan_format.hpp"
 #include "exec/child_process.hpp"
-#include "exec/manifest.hpp"
 #include "exec/progress_display.hpp"
 #include "exec/worker.hpp"
+#include "stages/manifest.hpp"
 #include "stages/stage_context.hpp"
 #include "store/results_store.hpp"
 #include "util/atomic_file.hpp"
 
 namespace gsx::exec {
 namespace {
+
+using stages::damaged_artifacts;
+using stages::kManifestFile;
+using stages::Manifest;
+using stages::read_manifest;
 
 using Clock = std::chrono::steady_clock;
 
@@ -40,13 +45,6 @@ struct Slot {
   Clock::time_point started{};
 };
 
-store::WorkerAccount account_from(const Manifest& m) {
-  return {m.host,        m.threads,           m.command_line,
-          m.started_at,  m.finished_at,       m.wall_seconds,
-          m.cpu_seconds, m.peak_memory_bytes, 0,
-          std::nullopt};
-}
-
 std::optional<std::int64_t> seed_of(const dag::Stage& stage,
                                     const experiment::Experiment& experiment) {
   return experiment.runs[stage.placements.front().run].seed;
@@ -55,9 +53,8 @@ std::optional<std::int64_t> seed_of(const dag::Stage& stage,
 void write_spec(const std::filesystem::path& dir, const dag::Stage& stage, int threads,
                 const std::string& physics_version) {
   std::filesystem::create_directories(dir);
-  stages::StageSpec spec{stage.key,    std::string(dag::kind_name(stage.kind)),
-                         stage.params, stage.inputs,
-                         threads,      physics_version};
+  const stages::StageSpec spec{stage.key,    stage.kind, stage.params,
+                               stage.inputs, threads,    physics_version};
   const std::string text = spec.to_json().dump(2) + "\n";
   const auto path = dir / stages::kStageSpecFile;
   if (std::filesystem::exists(path) && util::read_text_file(path) == text) return;
@@ -142,8 +139,7 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       const auto damaged = damaged_artifacts(dir, *manifest);
       if (damaged.empty()) {
         if (record.status != "done") {
-          store.ingest(dir, *manifest, account_from(*manifest), experiment,
-                       seed_of(stage, experiment));
+          store.ingest(dir, *manifest, experiment, seed_of(stage, experiment));
           if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir);
         }
         slots[i].state = State::done;
@@ -240,14 +236,14 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       std::optional<Manifest> manifest;
       if (exit->exit_code == 0) manifest = read_manifest(dir);
       if (manifest) {
-        store::WorkerAccount account = account_from(*manifest);
-        account.cpu_seconds = exit->cpu_seconds;
-        account.peak_memory_bytes = exit->peak_memory_bytes;
+        // The orchestrator's own measure of the child, which also counts its start-up.
+        manifest->worker.cpu_seconds = exit->cpu_seconds;
+        manifest->worker.peak_memory_bytes = exit->peak_memory_bytes;
         const std::size_t rows =
-            store.ingest(dir, *manifest, account, experiment, seed_of(stage, experiment));
+            store.ingest(dir, *manifest, experiment, seed_of(stage, experiment));
         if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir);
         it->state = State::done;
-        spdlog::info("done: {} in {:.1f} s ({} rows)", name, manifest->wall_seconds, rows);
+        spdlog::info("done: {} in {:.1f} s ({} rows)", name, manifest->worker.wall_seconds, rows);
         continue;
       }
       if (stopping || exit->exit_code == kWorkerInterrupted) {

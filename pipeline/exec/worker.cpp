@@ -18,6 +18,9 @@
 namespace gsx::exec {
 namespace {
 
+using stages::Manifest;
+using stages::write_manifest;
+
 std::atomic<bool> g_stop_requested{false};
 
 extern "C" void request_stop(int) {
@@ -59,14 +62,17 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
   try {
     const stages::StageSpec spec = read_spec(stage_dir);
     const stages::StageFunction* kind = kinds.find(spec.kind);
-    if (kind == nullptr) throw std::runtime_error("no stage kind named " + spec.kind);
+    if (kind == nullptr) {
+      throw std::runtime_error("no function registered for stage kind " +
+                               std::string(dag::kind_name(spec.kind)));
+    }
     std::vector<stages::StageInput> inputs;
     for (const auto& key : spec.inputs) {
       const auto dir = stage_dir.parent_path() / key;
       inputs.push_back({read_spec(dir), dir});
     }
-    spdlog::info("stage {} ({}) starting with {} thread(s)", spec.key.substr(0, 12), spec.kind,
-                 spec.threads);
+    spdlog::info("stage {} ({}) starting with {} thread(s)", spec.key.substr(0, 12),
+                 dag::kind_name(spec.kind), spec.threads);
     stages::StageContext context(stage_dir, spec, std::move(inputs), g_stop_requested);
     (*kind)(context);
 
@@ -74,20 +80,21 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
     getrusage(RUSAGE_SELF, &usage);
     Manifest manifest;
     manifest.stage_key = spec.key;
-    manifest.kind = spec.kind;
+    manifest.kind = std::string(dag::kind_name(spec.kind));
     manifest.artifacts = context.artifacts();
     manifest.tables = context.tables();
-    manifest.host = host_name();
-    manifest.threads = spec.threads;
-    manifest.command_line = command_line;
-    manifest.started_at = started_at;
-    manifest.finished_at = utc_now();
-    manifest.wall_seconds =
+    stages::WorkerReport& worker = manifest.worker;
+    worker.host = host_name();
+    worker.threads = spec.threads;
+    worker.command_line = command_line;
+    worker.started_at = started_at;
+    worker.finished_at = utc_now();
+    worker.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    manifest.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
-    manifest.peak_memory_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
+    worker.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    worker.peak_memory_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
     write_manifest(stage_dir, manifest);
-    spdlog::info("stage {} done in {:.1f} s", spec.key.substr(0, 12), manifest.wall_seconds);
+    spdlog::info("stage {} done in {:.1f} s", spec.key.substr(0, 12), worker.wall_seconds);
     return kWorkerDone;
   } catch (const stages::StageInterrupted& e) {
     spdlog::warn("{}", e.what());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <gsx/dem/quasi_static.hpp>
 #include <gsx/dem/timestep.hpp>
 #include <numbers>
 
@@ -11,8 +12,6 @@ namespace {
 
 // Densest random packing of spheres; a box asked to hold more solid than this cannot be packed.
 constexpr double kMaxSolidFraction = 0.64;
-// Upper end of the quasi-static regime (paper, Method; GDR MiDi 2004).
-constexpr double kMaxInertialNumber = 1e-3;
 
 std::string where(const RunSpec& run, const std::string& dotted) {
   const auto it = run.origins.find(dotted);
@@ -101,12 +100,13 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
   // Inertial number I = gamma_dot d / sqrt(P / rho), gamma_dot = v / h (paper, Method).
   const double pressure = run.normal_force ? *run.normal_force / (lx * lz) : run.confining_stress;
   const double d_mean = 0.5 * (d_min + d_max);
-  const double inertial = velocity / ly * d_mean / std::sqrt(pressure / material.density);
-  if (inertial > kMaxInertialNumber) {
+  const double inertial =
+      gsx::dem::inertial_number(velocity / ly, d_mean, pressure, material.density);
+  if (inertial > gsx::dem::kQuasiStaticLimit) {
     warnings.add(where(run, "shear.velocity"),
                  fmt::format("inertial number about {:.1e} > {:g}: the layer would leave the "
                              "quasi-static regime{}",
-                             inertial, kMaxInertialNumber, in_run));
+                             inertial, gsx::dem::kQuasiStaticLimit, in_run));
   }
 }
 

@@ -16,7 +16,7 @@ struct UnitSpelling {
   double factor;
 };
 
-constexpr std::array<UnitSpelling, 31> kSpellings{{
+constexpr std::array<UnitSpelling, 32> kSpellings{{
     {"m", "m", 1.0},           {"cm", "m", 1e-2},         {"mm", "m", 1e-3},
     {"um", "m", 1e-6},         {"µm", "m", 1e-6},         {"nm", "m", 1e-9},
     {"Pa", "Pa", 1.0},         {"kPa", "Pa", 1e3},        {"MPa", "Pa", 1e6},
@@ -27,7 +27,7 @@ constexpr std::array<UnitSpelling, 31> kSpellings{{
     {"mN", "N", 1e-3},         {"kg/m^3", "kg/m^3", 1.0}, {"kg/m3", "kg/m^3", 1.0},
     {"g/cm^3", "kg/m^3", 1e3}, {"1/s", "1/s", 1.0},       {"Hz", "1/s", 1.0},
     {"kg", "kg", 1.0},         {"g", "kg", 1e-3},         {"N/m", "N/m", 1.0},
-    {"kN/m", "N/m", 1e3},
+    {"kN/m", "N/m", 1e3},      {"mg", "kg", 1e-6},
 }};
 
 std::string_view trim(std::string_view s) {

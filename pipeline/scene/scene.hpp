@@ -2,17 +2,12 @@
 // Scenes for `gsx simulate`: one DEM run of an explicit set of materials, particles, walls and a
 // box, as a LIGGGHTS input script is one run (see docs/simulate.md). Parsing collects every
 // problem with its JSON pointer before failing; the engine never sees JSON.
-//
-// Other kinds of scene content (the sheared layer: packing, plates, loading) plug in as extra
-// top-level sections: parse_scene() hands each such key to its SectionParser and reports the
-// remaining unknown keys. When an extra section is present, the explicit keys become optional
-// (a generated layer needs no "particles" list); the section parser checks what it needs.
+// A scene with a "layer" section is the sheared layer of an experiment instead
+// (layer/layer_scene.hpp).
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,24 +29,13 @@ struct Scene {
   double duration = 0;      // s
   double output_every = 0;  // s; 0 when absent (then only the first and last states)
   double skin = 0;          // m; 0: the engine's default (0.1 x largest diameter)
-  std::vector<std::string> extra_sections;  // keys handled by SectionParsers, in file order
 
   std::uint64_t steps() const;            // duration / timestep, rounded to nearest
   std::uint64_t output_interval() const;  // output_every / timestep, rounded, >= 1
 };
 
-// Parses one extra top-level section (e.g. "layer"), adding problems to `diagnostics` with
-// paths under `path`.
-using SectionParser =
-    std::function<void(const nlohmann::json& value, const std::string& path, Diagnostics&)>;
-struct SceneSection {
-  std::string key;
-  SectionParser parse;
-};
-
 // Parses a scene document. Problems go to `diagnostics` (the returned Scene is then incomplete).
-Scene parse_scene(const nlohmann::json& document, Diagnostics& diagnostics,
-                  std::span<const SceneSection> extra_sections = {});
+Scene parse_scene(const nlohmann::json& document, Diagnostics& diagnostics);
 
 // A scene file with problems: what() lists every one as "<file>: <path>: <reason>".
 class InvalidScene : public std::runtime_error {
@@ -64,8 +48,7 @@ class InvalidScene : public std::runtime_error {
 };
 
 // Reads and parses a scene file; throws InvalidScene (also for unreadable files or bad JSON).
-Scene load_scene(const std::filesystem::path& path,
-                 std::span<const SceneSection> extra_sections = {});
+Scene load_scene(const std::filesystem::path& path);
 
 // The World of an explicit scene, initialised. threads = 0: OMP_NUM_THREADS.
 // Throws dem::ConfigError for what the engine refuses.

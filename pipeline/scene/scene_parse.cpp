@@ -1,5 +1,5 @@
 // The explicit scene format (docs/simulate.md): materials, pairs, particles, walls, box,
-// gravity, timestep, duration, output, skin; extra sections via SceneSection.
+// gravity, timestep, duration, output, skin. (A sheared-layer scene is another format: layer/.)
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -282,22 +282,13 @@ std::uint64_t Scene::output_interval() const {
                                  static_cast<std::uint64_t>(std::llround(output_every / timestep)));
 }
 
-Scene parse_scene(const json& document, Diagnostics& diagnostics,
-                  std::span<const SceneSection> extra_sections) {
+Scene parse_scene(const json& document, Diagnostics& diagnostics) {
   Parser parser(diagnostics);
   JsonReader& in = parser.in;
   if (!in.object(document, "")) return {};
-  std::vector<std::string_view> allowed{"description", "materials", "pairs",   "particles",
-                                        "walls",       "box",       "gravity", "timestep",
-                                        "duration",    "output",    "skin"};
-  bool extended = false;
-  for (const auto& section : extra_sections) {
-    allowed.push_back(section.key);
-    if (document.contains(section.key)) {
-      extended = true;
-      parser.scene.extra_sections.push_back(section.key);
-    }
-  }
+  const std::vector<std::string_view> allowed{"description", "materials", "pairs",   "particles",
+                                              "walls",       "box",       "gravity", "timestep",
+                                              "duration",    "output",    "skin"};
   for (const auto& [key, value] : document.items()) {
     bool known = false;
     std::vector<std::string> names;
@@ -312,26 +303,25 @@ Scene parse_scene(const json& document, Diagnostics& diagnostics,
       in.problem(child("", key), reason);
     }
   }
-  const bool explicit_scene = !extended;
   if (const json* v = in.member(document, "", "description", false)) in.string(*v, "/description");
-  if (const json* v = in.member(document, "", "materials", explicit_scene))
+  if (const json* v = in.member(document, "", "materials", true))
     parser.materials(*v, "/materials");
-  if (const json* v = in.member(document, "", "pairs", explicit_scene)) parser.pairs(*v, "/pairs");
-  if (const json* v = in.member(document, "", "particles", explicit_scene)) {
+  if (const json* v = in.member(document, "", "pairs", true)) parser.pairs(*v, "/pairs");
+  if (const json* v = in.member(document, "", "particles", true)) {
     parser.particles(*v, "/particles");
-    if (v->is_array() && v->empty() && explicit_scene) in.problem("/particles", "is empty");
+    if (v->is_array() && v->empty()) in.problem("/particles", "is empty");
   }
   if (const json* v = in.member(document, "", "walls", false)) parser.walls(*v, "/walls");
   if (const json* v = in.member(document, "", "box", false)) parser.box(*v, "/box");
   if (const json* v = in.member(document, "", "gravity", false)) {
     if (const auto g = in.vector3(*v, "/gravity", "m/s^2")) parser.scene.gravity = *g;
   }
-  if (const json* v = in.member(document, "", "timestep", explicit_scene)) {
+  if (const json* v = in.member(document, "", "timestep", true)) {
     const auto dt = in.quantity(*v, "/timestep", "s");
     if (dt && !(*dt > 0)) in.problem("/timestep", "must be > 0");
     if (dt) parser.scene.timestep = *dt;
   }
-  if (const json* v = in.member(document, "", "duration", explicit_scene)) {
+  if (const json* v = in.member(document, "", "duration", true)) {
     const auto t = in.quantity(*v, "/duration", "s");
     if (t && !(*t >= 0)) in.problem("/duration", "must be >= 0");
     if (t) parser.scene.duration = *t;
@@ -342,11 +332,6 @@ Scene parse_scene(const json& document, Diagnostics& diagnostics,
     if (s && !(*s > 0)) in.problem("/skin", "must be > 0");
     if (s) parser.scene.skin = *s;
   }
-  for (const auto& section : extra_sections) {
-    if (const auto it = document.find(section.key); it != document.end()) {
-      section.parse(*it, child("", section.key), diagnostics);
-    }
-  }
   parser.cross_checks();
   return std::move(parser.scene);
 }
@@ -356,7 +341,7 @@ InvalidScene::InvalidScene(const std::string& source, const Diagnostics& diagnos
                          ":\n" + diagnostics.format(source)),
       diagnostics_(diagnostics) {}
 
-Scene load_scene(const std::filesystem::path& path, std::span<const SceneSection> extra_sections) {
+Scene load_scene(const std::filesystem::path& path) {
   Diagnostics diagnostics;
   std::ifstream file(path);
   if (!file) {
@@ -372,7 +357,7 @@ Scene load_scene(const std::filesystem::path& path, std::span<const SceneSection
     diagnostics.add("/", std::string("not valid JSON: ") + e.what());
     throw InvalidScene(path.string(), diagnostics);
   }
-  Scene scene = parse_scene(document, diagnostics, extra_sections);
+  Scene scene = parse_scene(document, diagnostics);
   if (!diagnostics.empty()) throw InvalidScene(path.string(), diagnostics);
   return scene;
 }

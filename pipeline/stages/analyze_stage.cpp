@@ -8,8 +8,8 @@
 #include <gsx/network/measures.hpp>
 #include <nlohmann/json.hpp>
 
+#include "layer/snapshot_file.hpp"
 #include "stages/engine_stages.hpp"
-#include "stages/snapshot_file.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 #include "util/tsv.hpp"
@@ -29,7 +29,8 @@ std::string ccdf_json(const std::vector<double>& fractions) {
   return points.dump();
 }
 
-std::string particle_rows(const SnapshotData& snapshot, const network::SnapshotAnalysis& analysis,
+std::string particle_rows(const layer::SnapshotData& snapshot,
+                          const network::SnapshotAnalysis& analysis,
                           std::span<const network::ParticleId> particle_of_node) {
   std::string text = util::tsv_line({"particle", "x", "y", "z", "radius", "b", "z_contacts", "pe"});
   const auto& m = analysis.particles;
@@ -59,7 +60,8 @@ void run_analyze_stage(StageContext& context) {
   const double shear_start = segment["shear_start_time"].get<double>();
   for (std::size_t k = 0; k < names.size(); ++k) {
     if (context.stop_requested()) throw StageInterrupted();
-    const SnapshotData snapshot = read_snapshot(shear.directory / names[k].get<std::string>());
+    const layer::SnapshotData snapshot =
+        layer::read_snapshot(shear.directory / names[k].get<std::string>());
     const auto graph = network::ContactGraph::from_snapshot(snapshot.network);
     const auto betweenness = network::exact_betweenness(graph, {.threads = context.threads()});
     const auto analysis = network::summarize(snapshot.network, graph, betweenness);

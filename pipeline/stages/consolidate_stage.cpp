@@ -6,9 +6,9 @@
 #include <gsx/dem/layer.hpp>
 #include <nlohmann/json.hpp>
 
+#include "layer/layer_config.hpp"
+#include "layer/time_series.hpp"
 #include "stages/engine_stages.hpp"
-#include "stages/layer_parameters.hpp"
-#include "stages/time_series_rows.hpp"
 
 namespace gsx::stages {
 
@@ -16,11 +16,11 @@ void run_consolidate_stage(StageContext& context) {
   const auto& pack = context.inputs().at(0);
   dem::ShearedLayer layer =
       dem::ShearedLayer::load(pack.directory / "layer.ckpt", context.threads());
-  const dem::LayerLoad load = layer_load(context.params()["loading"]);
-  const dem::ConsolidationParams params = consolidation_params(context.params());
-  std::string rows = time_series_header();
+  const dem::LayerLoad load = layer::loading(context.params());
+  const dem::ConsolidationParams params = layer::consolidation(context.params());
+  std::string rows = layer::time_series_header();
   dem::LayerCallbacks callbacks;
-  callbacks.on_sample = [&](const dem::LayerSample& s) { rows += time_series_row(s, 0.0); };
+  callbacks.on_sample = [&](const dem::LayerSample& s) { rows += layer::time_series_row(s, 0.0); };
   callbacks.progress_interval = 2000;
   callbacks.on_progress = [&](std::uint64_t, double time) {
     if (context.stop_requested()) throw StageInterrupted();

@@ -3,12 +3,13 @@
 namespace gsx::stages {
 
 void register_engine_stages(StageKindRegistry& registry) {
-  registry.set("pack", run_pack_stage);
-  registry.set("consolidate", run_consolidate_stage);
-  registry.set("shear", run_shear_stage);
-  registry.set("analyze", run_analyze_stage);
-  registry.set("events", run_events_stage);
-  registry.set("report", run_report_stage);
+  using dag::StageKind;
+  registry.set(StageKind::pack, run_pack_stage);
+  registry.set(StageKind::consolidate, run_consolidate_stage);
+  registry.set(StageKind::shear, run_shear_stage);
+  registry.set(StageKind::analyze, run_analyze_stage);
+  registry.set(StageKind::events, run_events_stage);
+  registry.set(StageKind::report, run_report_stage);
 }
 
 }  // namespace gsx::stages

@@ -15,7 +15,7 @@ using util::tsv_number;
 void run_events_stage(StageContext& context) {
   std::vector<double> t, mu, snapshot_t, b_mean;
   for (const auto& input : context.inputs()) {
-    if (input.spec.kind == "shear") {
+    if (input.spec.kind == dag::StageKind::shear) {
       const auto table = util::read_tsv(input.directory / "time_series.tsv");
       const auto times = table.numbers("time");
       const auto values = table.numbers("mu");
@@ -24,7 +24,7 @@ void run_events_stage(StageContext& context) {
         t.push_back(times[i]);
         mu.push_back(values[i]);
       }
-    } else if (input.spec.kind == "analyze") {
+    } else if (input.spec.kind == dag::StageKind::analyze) {
       const auto table = util::read_tsv(input.directory / "network.tsv");
       const auto times = table.numbers("time");
       const auto values = table.numbers("b_mean");

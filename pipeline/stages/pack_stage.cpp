@@ -3,13 +3,13 @@
 
 #include <gsx/dem/layer.hpp>
 
+#include "layer/layer_config.hpp"
 #include "stages/engine_stages.hpp"
-#include "stages/layer_parameters.hpp"
 
 namespace gsx::stages {
 
 void run_pack_stage(StageContext& context) {
-  const dem::LayerSpec spec = layer_spec(context.params());
+  const dem::LayerSpec spec = layer::packing(context.params());
   context.report_progress(0.0, "packing");
   const dem::ShearedLayer layer = dem::ShearedLayer::pack(spec, context.threads());
   const auto checkpoint = context.work_directory() / "layer.ckpt";

@@ -23,14 +23,14 @@ report::RunSeries load_run(const StageInput& events, const std::string& label) {
     const auto dir = events.directory.parent_path() / key;
     const auto spec =
         StageSpec::from_json(nlohmann::json::parse(util::read_text_file(dir / kStageSpecFile)));
-    if (spec.kind == "shear") {
+    if (spec.kind == dag::StageKind::shear) {
       const auto t = util::read_tsv(dir / "time_series.tsv");
       append(run.time, t.numbers("time"));
       append(run.mu, t.numbers("mu"));
       append(run.thickness, t.numbers("thickness"));
       append(run.porosity, t.numbers("porosity"));
       append(run.z_mean, t.numbers("z_mean"));
-    } else if (spec.kind == "analyze") {
+    } else if (spec.kind == dag::StageKind::analyze) {
       const auto t = util::read_tsv(dir / "network.tsv");
       append(run.snapshot_time, t.numbers("time"));
       append(run.b_mean, t.numbers("b_mean"));

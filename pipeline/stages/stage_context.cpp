@@ -8,14 +8,18 @@ namespace gsx::stages {
 using nlohmann::json;
 
 json StageSpec::to_json() const {
-  return json{{"key", key},       {"kind", kind},       {"params", params},
-              {"inputs", inputs}, {"threads", threads}, {"physics_version", physics_version}};
+  return json{{"key", key},         {"kind", dag::kind_name(kind)},
+              {"params", params},   {"inputs", inputs},
+              {"threads", threads}, {"physics_version", physics_version}};
 }
 
 StageSpec StageSpec::from_json(const json& document) {
   StageSpec spec;
   spec.key = document.at("key").get<std::string>();
-  spec.kind = document.at("kind").get<std::string>();
+  const std::string kind = document.at("kind").get<std::string>();
+  const auto parsed = dag::parse_kind(kind);
+  if (!parsed) throw std::runtime_error("stage.json: no stage kind named " + kind);
+  spec.kind = *parsed;
   spec.params = document.at("params");
   spec.inputs = document.at("inputs").get<std::vector<std::string>>();
   spec.threads = document.at("threads").get<int>();

@@ -13,14 +13,16 @@
 #include <string_view>
 #include <vector>
 
-#include "exec/manifest.hpp"
+#include "dag/stage.hpp"
+#include "stages/manifest.hpp"
 
 namespace gsx::stages {
 
-// The stage description the orchestrator writes to <stage dir>/stage.json before starting it.
+// The stage description the orchestrator writes to <stage dir>/stage.json before starting it:
+// a dag::Stage without its placements, with the physics version its key was made with.
 struct StageSpec {
   std::string key;
-  std::string kind;
+  dag::StageKind kind = dag::StageKind::pack;
   nlohmann::json params;
   std::vector<std::string> inputs;  // keys
   int threads = 1;
@@ -67,7 +69,7 @@ class StageContext {
   // Declares that an artifact holds rows of a results table.
   void add_table(const std::string& table, const std::string& artifact);
 
-  const std::vector<exec::Artifact>& artifacts() const { return artifacts_; }
+  const std::vector<Artifact>& artifacts() const { return artifacts_; }
   const std::map<std::string, std::string>& tables() const { return tables_; }
 
  private:
@@ -75,7 +77,7 @@ class StageContext {
   StageSpec spec_;
   std::vector<StageInput> inputs_;
   const std::atomic<bool>& stop_;
-  std::vector<exec::Artifact> artifacts_;
+  std::vector<Artifact> artifacts_;
   std::map<std::string, std::string> tables_;
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_progress_{};

@@ -4,15 +4,9 @@
 
 namespace gsx::stages {
 
-const StageFunction* StageKindRegistry::find(const std::string& kind) const {
+const StageFunction* StageKindRegistry::find(dag::StageKind kind) const {
   const auto it = kinds_.find(kind);
   return it == kinds_.end() ? nullptr : &it->second;
-}
-
-std::vector<std::string> StageKindRegistry::names() const {
-  std::vector<std::string> names;
-  for (const auto& [name, function] : kinds_) names.push_back(name);
-  return names;
 }
 
 StageKindRegistry& stage_kinds() {

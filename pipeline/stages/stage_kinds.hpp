@@ -1,7 +1,8 @@
 #pragma once
-// Stage kinds by name. The gsx binary registers the engine-backed kinds (pack, consolidate,
-// shear, analyze, events, report); a test binary may register its own under the same names to
-// exercise the executor without the physics.
+// What runs each stage kind (dag::StageKind). The gsx binary registers the engine-backed kinds
+// (pack, consolidate, shear, analyze, events, report); a test binary may register its own to
+// exercise the executor without the physics. The parameters a kind reads are fixed by the plan
+// (dag/plan.cpp, from layer/layer_config.hpp's paths), not here.
 #include <map>
 #include <string>
 #include <vector>
@@ -12,12 +13,11 @@ namespace gsx::stages {
 
 class StageKindRegistry {
  public:
-  void set(const std::string& kind, StageFunction function) { kinds_[kind] = std::move(function); }
-  const StageFunction* find(const std::string& kind) const;
-  std::vector<std::string> names() const;
+  void set(dag::StageKind kind, StageFunction function) { kinds_[kind] = std::move(function); }
+  const StageFunction* find(dag::StageKind kind) const;
 
  private:
-  std::map<std::string, StageFunction> kinds_;
+  std::map<dag::StageKind, StageFunction> kinds_;
 };
 
 // The process-wide registry, holding the engine-backed kinds.

@@ -241,7 +241,7 @@ std::size_t ingest_table_rows(Database& db, const std::string& table, const std:
 }
 
 std::size_t ResultsStore::ingest(const std::filesystem::path& stage_dir,
-                                 const exec::Manifest& manifest, const WorkerAccount& account,
+                                 const stages::Manifest& manifest,
                                  const experiment::Experiment& experiment,
                                  std::optional<std::int64_t> seed) {
   Transaction transaction(db_);
@@ -281,28 +281,28 @@ std::size_t ResultsStore::ingest(const std::filesystem::path& stage_dir,
       .bind(8, build.sqlite_version)
       .bind(9, build.nlohmann_json_version)
       .bind(10, build.spdlog_version)
-      .bind(11, account.host)
-      .bind(12, account.threads)
-      .bind(13, account.command_line)
+      .bind(11, manifest.worker.host)
+      .bind(12, manifest.worker.threads)
+      .bind(13, manifest.worker.command_line)
       .bind(14, experiment.canonical.dump())
       .bind(15, experiment.hash)
       .bind(16, seed)
-      .bind(17, account.started_at)
-      .bind(18, account.finished_at)
-      .bind(19, account.wall_seconds)
-      .bind(20, account.cpu_seconds)
-      .bind(21, account.peak_memory_bytes)
-      .bind(22, account.exit_status)
-      .bind(23, account.error_text);
+      .bind(17, manifest.worker.started_at)
+      .bind(18, manifest.worker.finished_at)
+      .bind(19, manifest.worker.wall_seconds)
+      .bind(20, manifest.worker.cpu_seconds)
+      .bind(21, manifest.worker.peak_memory_bytes)
+      .bind(22, 0)
+      .bind_null(23);
   provenance.run();
   Statement done = db_.prepare(
       "UPDATE stages SET status = 'done', progress = 1.0, pid = NULL, finished_at = ?, "
       "wall_seconds = ?, error_text = NULL, host = ?, started_at = COALESCE(started_at, ?) "
       "WHERE stage_key = ?");
-  done.bind(1, account.finished_at)
-      .bind(2, account.wall_seconds)
-      .bind(3, account.host)
-      .bind(4, account.started_at)
+  done.bind(1, manifest.worker.finished_at)
+      .bind(2, manifest.worker.wall_seconds)
+      .bind(3, manifest.worker.host)
+      .bind(4, manifest.worker.started_at)
       .bind(5, manifest.stage_key);
   done.run();
   transaction.commit();

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "dag/plan.hpp"
-#include "exec/manifest.hpp"
 #include "experiment/experiment.hpp"
+#include "stages/manifest.hpp"
 #include "store/sqlite.hpp"
 
 namespace gsx::store {
@@ -30,20 +30,6 @@ struct StageRecord {
   std::optional<double> wall_seconds;
   std::optional<std::string> error_text;
   std::optional<std::string> log_path;
-};
-
-// What the orchestrator knows of one finished worker process.
-struct WorkerAccount {
-  std::string host;
-  int threads = 1;
-  std::string command_line;
-  std::string started_at;
-  std::string finished_at;
-  double wall_seconds = 0.0;
-  double cpu_seconds = 0.0;
-  std::int64_t peak_memory_bytes = 0;
-  int exit_status = 0;
-  std::optional<std::string> error_text;
 };
 
 // The same stage role in the newest earlier version of an experiment, in the run of the same
@@ -78,9 +64,9 @@ class ResultsStore {
   void set_progress(const std::string& key, double fraction);
   // In one transaction: the stage's rows (replacing any earlier ones), artifacts, provenance and
   // status done. Returns the number of result rows ingested.
-  std::size_t ingest(const std::filesystem::path& stage_dir, const exec::Manifest& manifest,
-                     const WorkerAccount& account, const experiment::Experiment& experiment,
-                     std::optional<std::int64_t> seed);
+  // Its provenance is the manifest's worker report, with exit status 0.
+  std::size_t ingest(const std::filesystem::path& stage_dir, const stages::Manifest& manifest,
+                     const experiment::Experiment& experiment, std::optional<std::int64_t> seed);
 
   std::unordered_map<std::string, StageRecord> stage_records();
   std::optional<PreviousStage> previous_stage(const std::string& experiment_name,

@@ -30,7 +30,7 @@ bool env_is(const char* name, const std::string& kind) {
 }
 
 void maybe_fail(StageContext& context) {
-  const std::string& kind = context.spec().kind;
+  const std::string kind(dag::kind_name(context.spec().kind));
   if (env_is("GSX_SYNTHETIC_FAIL", kind) &&
       context.spec().params.dump().find("\"confining_stress\":2000000.0") != std::string::npos) {
     throw std::runtime_error("synthetic failure of " + kind + " (GSX_SYNTHETIC_FAIL)");
@@ -125,7 +125,7 @@ void synthetic_events(StageContext& context) {
                                      "mu_drop", "b_mean_before", "b_mean_peak"});
   std::size_t index = 0;
   for (const auto& input : context.inputs()) {
-    if (input.spec.kind != "shear") continue;
+    if (input.spec.kind != dag::StageKind::shear) continue;
     const auto table = util::read_tsv(input.directory / "time_series.tsv");
     const auto t = table.numbers("time");
     const auto mu = table.numbers("mu");
@@ -149,12 +149,13 @@ void synthetic_report(StageContext& context) {
 }  // namespace
 
 void register_synthetic_stages(stages::StageKindRegistry& registry) {
-  registry.set("pack", pass_through);
-  registry.set("consolidate", pass_through);
-  registry.set("shear", synthetic_shear);
-  registry.set("analyze", synthetic_analyze);
-  registry.set("events", synthetic_events);
-  registry.set("report", synthetic_report);
+  using dag::StageKind;
+  registry.set(StageKind::pack, pass_through);
+  registry.set(StageKind::consolidate, pass_through);
+  registry.set(StageKind::shear, synthetic_shear);
+  registry.set(StageKind::analyze, synthetic_analyze);
+  registry.set(StageKind::events, synthetic_events);
+  registry.set(StageKind::report, synthetic_report);
 }
 
 }  // namespace gsx::testing

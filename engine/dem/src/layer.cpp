@@ -12,9 +12,7 @@
 namespace gsx::dem {
 namespace {
 
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw std::invalid_argument(field + ": " + reason);
-}
+using detail::require;
 
 void validate(const LayerLoad& load) {
   if (load.protocol == LoadingProtocol::kConstantPressure) {

@@ -11,25 +11,24 @@
 namespace gsx::dem {
 namespace {
 
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw std::invalid_argument("layer." + field + ": " + reason);
-}
+using detail::require;
 
 void validate(const LayerSpec& s) {
-  require(s.grain_count > 0, "grain_count", "must be > 0");
-  require(s.d_min > 0, "d_min", "must be > 0");
-  require(s.d_max >= s.d_min, "d_max", "must be >= d_min");
-  require(s.length_x >= 3 * s.d_max, "length_x", "must be at least 3 d_max");
-  require(s.depth_z >= s.d_max, "depth_z", "must be at least d_max");
-  require(s.thickness_y > 0, "thickness_y", "must be > 0");
+  require(s.grain_count > 0, "layer.grain_count", "must be > 0");
+  require(s.d_min > 0, "layer.d_min", "must be > 0");
+  require(s.d_max >= s.d_min, "layer.d_max", "must be >= d_min");
+  require(s.length_x >= 3 * s.d_max, "layer.length_x", "must be at least 3 d_max");
+  require(s.depth_z >= s.d_max, "layer.depth_z", "must be at least d_max");
+  require(s.thickness_y > 0, "layer.thickness_y", "must be > 0");
   require(s.loose_solid_fraction > 0 && s.loose_solid_fraction <= kMaxLooseSolidFraction,
-          "loose_solid_fraction", "must be in (0, " + std::to_string(kMaxLooseSolidFraction) + "]");
-  require(s.restitution > 0 && s.restitution <= 1, "restitution", "must be in (0, 1]");
-  require(s.friction >= 0, "friction", "must be >= 0");
-  require(s.plate_spacing >= 0, "plate_spacing", "must be >= 0");
-  require(s.plate_mass >= 0, "plate_mass", "must be >= 0 (0: the mass of its grains)");
-  require(s.timestep > 0, "timestep", "must be > 0");
-  require(s.skin >= 0, "skin", "must be >= 0");
+          "layer.loose_solid_fraction",
+          "must be in (0, " + std::to_string(kMaxLooseSolidFraction) + "]");
+  require(s.restitution > 0 && s.restitution <= 1, "layer.restitution", "must be in (0, 1]");
+  require(s.friction >= 0, "layer.friction", "must be >= 0");
+  require(s.plate_spacing >= 0, "layer.plate_spacing", "must be >= 0");
+  require(s.plate_mass >= 0, "layer.plate_mass", "must be >= 0 (0: the mass of its grains)");
+  require(s.timestep > 0, "layer.timestep", "must be > 0");
+  require(s.skin >= 0, "layer.skin", "must be >= 0");
 }
 
 void add_grains(World& world, const SpherePacking& grains, std::vector<std::int32_t>* ids) {

@@ -1,7 +1,7 @@
 // What a sheared layer measures: time-series rows and snapshots (layer_sample.hpp).
 #include <cmath>
 
-#include "gsx/dem/quasi_static_monitor.hpp"
+#include "gsx/dem/quasi_static.hpp"
 #include "layer_state.hpp"
 
 namespace gsx::dem {

@@ -4,6 +4,8 @@
 // top plate's; body 0 is the bottom plate, body 1 the top plate.
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "gsx/dem/layer.hpp"
 #include "gsx/dem/world.hpp"
@@ -13,6 +15,11 @@ namespace gsx::dem::detail {
 inline constexpr int kBottomPlate = 0;
 inline constexpr int kTopPlate = 1;
 inline constexpr int kGrainMaterial = 0;  // gouge, plate grains and z walls: the only material
+
+// The layer's parameter checks: throws std::invalid_argument("<field>: <reason>") unless ok.
+inline void require(bool ok, const std::string& field, const std::string& reason) {
+  if (!ok) throw std::invalid_argument(field + ": " + reason);
+}
 
 // Translational + rotational kinetic energy of particle i.
 inline double grain_kinetic_energy(const Particles& p, std::size_t i) {

@@ -1,4 +1,4 @@
-#include "exec/manifest.hpp"
+#include "stages/manifest.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
-namespace gsx::exec {
+namespace gsx::stages {
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,15 +23,16 @@ TEST(Manifest, RoundTripsAndDetectsDamage) {
   m.kind = "pack";
   m.artifacts = {{"a.txt", util::sha256_hex("hello"), 5}};
   m.tables = {{"time_series", "a.txt"}};
-  m.host = "h";
-  m.wall_seconds = 1.5;
+  m.worker.host = "h";
+  m.worker.wall_seconds = 1.5;
   EXPECT_FALSE(read_manifest(dir).has_value());
   write_manifest(dir, m);
   const auto back = read_manifest(dir);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->artifacts.size(), 1u);
   EXPECT_EQ(back->tables.at("time_series"), "a.txt");
-  EXPECT_EQ(back->wall_seconds, 1.5);
+  EXPECT_EQ(back->worker.wall_seconds, 1.5);
+  EXPECT_EQ(back->worker.host, "h");
   EXPECT_TRUE(damaged_artifacts(dir, *back).empty());
   util::write_file_atomically(dir / "a.txt", "hellO");  // same size, other bytes
   EXPECT_EQ(damaged_artifacts(dir, *back), std::vector<std::string>{"a.txt"});
@@ -43,4 +44,4 @@ TEST(Manifest, RoundTripsAndDetectsDamage) {
 }
 
 }  // namespace
-}  // namespace gsx::exec
+}  // namespace gsx::stages

@@ -85,14 +85,14 @@ TEST_F(StoreTest, IngestReplacesAStagesRowsInOneTransaction) {
       "1\t1e-06\t6e-09\t0.41\t500000\t205000\t0.0005\t0.4\t4.5\t1e-12\t1e-05\n"
       "2\t2e-06\t1.2e-08\t0.1234567890123456789\t500000\t205000\t0.0005\t0.4\t4.5\t1e-12\t1e-05\n";
   { std::ofstream(dir_ / "ts.tsv") << rows; }
-  exec::Manifest m;
+  stages::Manifest m;
   m.stage_key = shear.key;
   m.kind = "shear";
   m.artifacts = {{"ts.tsv", util::sha256_hex(rows), rows.size()}};
   m.tables = {{"time_series", "ts.tsv"}};
-  WorkerAccount account{"host", 1, "gsx worker", "t0", "t1", 1.0, 0.5, 1024, 0, std::nullopt};
-  EXPECT_EQ(store.ingest(dir_, m, account, e, 1), 2u);
-  EXPECT_EQ(store.ingest(dir_, m, account, e, 1), 2u);  // again: replaced, not duplicated
+  m.worker = {"host", 1, "gsx worker", "t0", "t1", 1.0, 0.5, 1024};
+  EXPECT_EQ(store.ingest(dir_, m, e, 1), 2u);
+  EXPECT_EQ(store.ingest(dir_, m, e, 1), 2u);  // again: replaced, not duplicated
   auto& db = store.database();
   EXPECT_EQ(count(db, "SELECT count(*) FROM time_series"), 2);
   EXPECT_EQ(count(db, "SELECT count(*) FROM run_time_series"), 2);
@@ -107,7 +107,7 @@ TEST_F(StoreTest, IngestReplacesAStagesRowsInOneTransaction) {
 
   // A malformed row makes the whole stage roll back: nothing of it lands.
   { std::ofstream(dir_ / "ts.tsv") << rows << "3\t1\n"; }
-  EXPECT_THROW(store.ingest(dir_, m, account, e, 1), SqliteError);
+  EXPECT_THROW(store.ingest(dir_, m, e, 1), SqliteError);
   EXPECT_EQ(count(db, "SELECT count(*) FROM time_series"), 2);
 }
 

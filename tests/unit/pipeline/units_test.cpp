@@ -19,6 +19,7 @@ TEST(Units, ConvertsToSi) {
   EXPECT_DOUBLE_EQ(parse("90µm", "m"), 9e-5);
   EXPECT_DOUBLE_EQ(parse("15 ns", "s"), 1.5e-8);
   EXPECT_DOUBLE_EQ(parse("2.9 g/cm^3", "kg/m^3"), 2900.0);
+  EXPECT_DOUBLE_EQ(parse("2 mg", "kg"), 2e-6);
   EXPECT_DOUBLE_EQ(parse("  1e6  ", "Pa"), 1e6);
 }
 

@@ -21,7 +21,7 @@
 
 #include "gsx/dem/layer_params.hpp"
 #include "gsx/dem/layer_sample.hpp"
-#include "gsx/dem/quasi_static_monitor.hpp"
+#include "gsx/dem/quasi_static.hpp"
 
 namespace gsx::dem {
 

@@ -1,6 +1,7 @@
 #pragma once
-// A stage's manifest (<stage dir>/manifest.json): the artifacts it wrote with their SHA-256, and
-// which of them hold rows for which results table. Its existence marks the stage done.
+// A stage's manifest (<stage dir>/manifest.json), the contract between a worker and the store:
+// the artifacts it wrote with their SHA-256, which of them hold rows for which results table,
+// and the worker's account of the attempt. Its existence marks the stage done.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -8,12 +9,24 @@
 #include <string>
 #include <vector>
 
-namespace gsx::exec {
+namespace gsx::stages {
 
 struct Artifact {
   std::string path;  // relative to the stage directory
   std::string sha256;
   std::uint64_t bytes = 0;
+};
+
+// The worker's account of the attempt that produced the artifacts, for the provenance table.
+struct WorkerReport {
+  std::string host;
+  int threads = 1;
+  std::string command_line;
+  std::string started_at;
+  std::string finished_at;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;  // user + system
+  std::int64_t peak_memory_bytes = 0;
 };
 
 struct Manifest {
@@ -22,15 +35,7 @@ struct Manifest {
   std::vector<Artifact> artifacts;
   // Results table -> artifact holding its rows (tab-separated, header of column names).
   std::map<std::string, std::string> tables;
-  // The worker's own account of the attempt that produced it, for the provenance table.
-  std::string host;
-  int threads = 1;
-  std::string command_line;
-  std::string started_at;
-  std::string finished_at;
-  double wall_seconds = 0.0;
-  double cpu_seconds = 0.0;
-  std::int64_t peak_memory_bytes = 0;
+  WorkerReport worker;
 };
 
 inline constexpr const char* kManifestFile = "manifest.json";
@@ -42,4 +47,4 @@ std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir);
 std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
                                            const Manifest& manifest);
 
-}  // namespace gsx::exec
+}  // namespace gsx::stages

@@ -1,11 +1,11 @@
-#include "exec/manifest.hpp"
+#include "stages/manifest.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
-namespace gsx::exec {
+namespace gsx::stages {
 
 using nlohmann::json;
 
@@ -18,14 +18,14 @@ void write_manifest(const std::filesystem::path& stage_dir, const Manifest& mani
                       {"kind", manifest.kind},
                       {"artifacts", artifacts},
                       {"tables", manifest.tables},
-                      {"host", manifest.host},
-                      {"threads", manifest.threads},
-                      {"command_line", manifest.command_line},
-                      {"started_at", manifest.started_at},
-                      {"finished_at", manifest.finished_at},
-                      {"wall_seconds", manifest.wall_seconds},
-                      {"cpu_seconds", manifest.cpu_seconds},
-                      {"peak_memory_bytes", manifest.peak_memory_bytes}};
+                      {"host", manifest.worker.host},
+                      {"threads", manifest.worker.threads},
+                      {"command_line", manifest.worker.command_line},
+                      {"started_at", manifest.worker.started_at},
+                      {"finished_at", manifest.worker.finished_at},
+                      {"wall_seconds", manifest.worker.wall_seconds},
+                      {"cpu_seconds", manifest.worker.cpu_seconds},
+                      {"peak_memory_bytes", manifest.worker.peak_memory_bytes}};
   util::write_file_atomically(stage_dir / kManifestFile, document.dump(2) + "\n");
 }
 
@@ -43,14 +43,15 @@ std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir) {
                                     a.at("bytes").get<std::uint64_t>()});
     }
     manifest.tables = document.at("tables").get<std::map<std::string, std::string>>();
-    manifest.host = document.at("host").get<std::string>();
-    manifest.threads = document.at("threads").get<int>();
-    manifest.command_line = document.at("command_line").get<std::string>();
-    manifest.cpu_seconds = document.at("cpu_seconds").get<double>();
-    manifest.peak_memory_bytes = document.at("peak_memory_bytes").get<std::int64_t>();
-    manifest.started_at = document.at("started_at").get<std::string>();
-    manifest.finished_at = document.at("finished_at").get<std::string>();
-    manifest.wall_seconds = document.at("wall_seconds").get<double>();
+    WorkerReport& w = manifest.worker;
+    w.host = document.at("host").get<std::string>();
+    w.threads = document.at("threads").get<int>();
+    w.command_line = document.at("command_line").get<std::string>();
+    w.cpu_seconds = document.at("cpu_seconds").get<double>();
+    w.peak_memory_bytes = document.at("peak_memory_bytes").get<std::int64_t>();
+    w.started_at = document.at("started_at").get<std::string>();
+    w.finished_at = document.at("finished_at").get<std::string>();
+    w.wall_seconds = document.at("wall_seconds").get<double>();
     return manifest;
   } catch (const json::exception& e) {
     throw std::runtime_error("malformed manifest " + path.string() + ": " + e.what());
@@ -72,4 +73,4 @@ std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_di
   return damaged;
 }
 
-}  // namespace gsx::exec
+}  // namespace gsx::stages

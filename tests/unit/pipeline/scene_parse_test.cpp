@@ -115,24 +115,6 @@ TEST(SceneParse, RequiredKeysAndTypes) {
   EXPECT_TRUE(has(d, "/gravity", "3 numbers"));
 }
 
-TEST(SceneParse, ExtraSectionsAreDispatchedAndMakeExplicitKeysOptional) {
-  int calls = 0;
-  const SceneSection layer{"layer",
-                           [&](const nlohmann::json& v, const std::string& path, Diagnostics& d) {
-                             ++calls;
-                             if (!v.contains("thickness"))
-                               d.add(path + "/thickness", "is required");
-                           }};
-  Diagnostics d;
-  const Scene s = parse_scene(nlohmann::json::parse(R"({"layer": {}})"), d, {&layer, 1});
-  EXPECT_EQ(calls, 1);
-  EXPECT_EQ(paths(d), std::vector<std::string>{"/layer/thickness"});
-  EXPECT_EQ(s.extra_sections, std::vector<std::string>{"layer"});
-  Diagnostics unknown;
-  parse_scene(nlohmann::json::parse(R"({"layer": {}})"), unknown);
-  EXPECT_TRUE(has(unknown, "/layer", "unknown key"));
-}
-
 TEST(SceneParse, PeriodicAxisMustHoldTwoInteractionRanges) {
   auto j = issue_example();
   j["box"] = {{"lo", {0, 0, 0}}, {"hi", {2e-4, 1e-3, 1e-3}}, {"periodic", {true, false, false}}};

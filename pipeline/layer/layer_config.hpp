@@ -1,0 +1,45 @@
+#pragma once
+// A sheared layer's configuration, typed. The JSON is the experiment's run configuration
+// (experiments/experiment.schema.json, $defs/configuration) in canonical form: SI numbers,
+// defaults filled in. This file is the one place where its keys become the engine's parameter
+// structs (gsx/dem/layer_params.hpp): stage kinds call the function of their part with the
+// subset of the configuration they declare (stages/stage_kinds.cpp), and `gsx simulate` layer
+// scenes, which are a configuration too (docs/layer.md), call layer_config with all of it.
+#include <array>
+#include <gsx/dem/layer_params.hpp>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+namespace gsx::layer {
+
+// Each function reads the configuration paths listed above it, and no other: a stage's
+// parameters are exactly these parts of its run's configuration (layer/configuration_paths.hpp
+// picks them), so that changing any other value does not change the stage's key.
+inline constexpr std::array<std::string_view, 7> kPackingPaths{
+    "material", "particles", "box", "plates", "seed", "timestep", "neighbour_skin"};
+dem::LayerSpec packing(const nlohmann::json& configuration);
+
+inline constexpr std::array<std::string_view, 1> kLoadingPaths{"loading"};
+dem::LayerLoad loading(const nlohmann::json& configuration);
+
+// Consolidation rows are sampled at the shear's interval.
+inline constexpr std::array<std::string_view, 2> kConsolidationPaths{"consolidation",
+                                                                     "outputs.sample_interval"};
+dem::ConsolidationParams consolidation(const nlohmann::json& configuration);
+
+inline constexpr std::array<std::string_view, 3> kShearPaths{"shear.velocity",
+                                                             "shear.drive_stiffness", "outputs"};
+dem::ShearParams shear(const nlohmann::json& configuration);
+
+struct LayerConfig {
+  dem::LayerSpec spec;
+  dem::LayerLoad load;
+  dem::ConsolidationParams consolidation;
+  dem::ShearParams shear;
+  double displacement = 0;          // m, the whole shear (shear.displacement)
+  double segment_displacement = 0;  // m, between checkpoints (shear.segment_displacement)
+};
+
+LayerConfig layer_config(const nlohmann::json& configuration);
+
+}  // namespace gsx::layer
