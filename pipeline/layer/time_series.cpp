@@ -13,7 +13,7 @@ std::string time_series_header() {
   return util::tsv_line({"step", "time", "shear_displacement", "mu", "normal_stress",
                          "shear_stress", "thickness", "porosity", "z_mean", "kinetic_energy",
                          "inertial_number", "phase", "drive_displacement", "shear_force",
-                         "normal_force", "plate_velocity_x", "plate_velocity_y"});
+                         "normal_force", "plate_velocity_x", "plate_velocity_y", "force_ratio"});
 }
 
 std::string time_series_row(const dem::LayerSample& s, double time_origin) {
@@ -24,7 +24,7 @@ std::string time_series_row(const dem::LayerSample& s, double time_origin) {
        tsv_number(s.thickness), tsv_number(s.porosity), tsv_number(s.coordination),
        tsv_number(s.kinetic_energy), tsv_number(s.inertial_number), dem::to_string(s.phase),
        tsv_number(s.drive_displacement), tsv_number(s.shear_force), tsv_number(s.normal_force),
-       tsv_number(s.plate_velocity_x), tsv_number(s.plate_velocity_y)});
+       tsv_number(s.plate_velocity_x), tsv_number(s.plate_velocity_y), tsv_number(s.force_ratio)});
 }
 
 TimeSeriesWriter::TimeSeriesWriter(const std::filesystem::path& path) : path_(path) {

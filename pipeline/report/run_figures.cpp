@@ -1,5 +1,7 @@
 #include "report/run_figures.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 
 #include "report/svg_plot.hpp"
@@ -14,20 +16,32 @@ std::string file_safe(const std::string& label) {
   return out;
 }
 
+// The paper drives the plate by displacement control; a drive spring is a departure from it,
+// said wherever its results are shown.
+namespace {
+
+std::string title_of(const std::string& what, const RunSeries& run) {
+  if (run.drive_stiffness <= 0) return what + ", " + run.label;
+  return what + ", " + run.label + " (spring-slider: drive spring " +
+         fmt::format("{:g}", run.drive_stiffness) + " N/m, not the paper's displacement control)";
+}
+
+}  // namespace
+
 std::vector<Figure> run_figures(const RunSeries& run) {
   const std::string name = file_safe(run.label);
   const std::string b_note = "b-bar (normalised betweenness, unordered pairs)";
-  Plot friction{"mu and b-bar, " + run.label,
+  Plot friction{title_of("mu and b-bar", run),
                 "time since start of shear (s)",
                 "mu",
                 b_note,
                 {{"mu", run.time, run.mu, false}, {"b-bar", run.snapshot_time, run.b_mean, true}}};
-  Plot thickness{"thickness h and z-bar, " + run.label,
+  Plot thickness{title_of("thickness h and z-bar", run),
                  "time since start of shear (s)",
                  "h (m)",
                  "z-bar",
                  {{"h", run.time, run.thickness, false}, {"z-bar", run.time, run.z_mean, true}}};
-  Plot porosity{"z-bar and porosity n, " + run.label,
+  Plot porosity{title_of("z-bar and porosity n", run),
                 "time since start of shear (s)",
                 "z-bar",
                 "porosity n",

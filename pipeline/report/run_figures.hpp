@@ -9,6 +9,7 @@ namespace gsx::report {
 
 struct RunSeries {
   std::string label;
+  double drive_stiffness = 0;  // N/m; > 0: a spring-slider, named in the figures' titles
   std::vector<double> time, mu, thickness, porosity, z_mean;   // time series
   std::vector<double> snapshot_time, b_mean, snapshot_z_mean;  // network measures
 };

@@ -37,10 +37,28 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 
 bool same_bits(const LayerSample& a, const LayerSample& b) {
-  const double x[] = {a.time,      a.shear_displacement, a.shear_force,  a.normal_force,    a.mu,
-                      a.thickness, a.kinetic_energy,     a.coordination, a.plate_velocity_x};
-  const double y[] = {b.time,      b.shear_displacement, b.shear_force,  b.normal_force,    b.mu,
-                      b.thickness, b.kinetic_energy,     b.coordination, b.plate_velocity_x};
+  const double x[] = {a.time,
+                      a.shear_displacement,
+                      a.shear_force,
+                      a.normal_force,
+                      a.mu,
+                      a.force_ratio,
+                      a.thickness,
+                      a.porosity,
+                      a.kinetic_energy,
+                      a.coordination,
+                      a.plate_velocity_x};
+  const double y[] = {b.time,
+                      b.shear_displacement,
+                      b.shear_force,
+                      b.normal_force,
+                      b.mu,
+                      b.force_ratio,
+                      b.thickness,
+                      b.porosity,
+                      b.kinetic_energy,
+                      b.coordination,
+                      b.plate_velocity_x};
   return a.step == b.step && std::memcmp(x, y, sizeof x) == 0;
 }
 

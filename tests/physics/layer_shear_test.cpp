@@ -6,6 +6,8 @@
 // so the shear covers enough strain in seconds. Shear at 0.05 m/s keeps I below 1e-3.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "gsx/dem/layer.hpp"
@@ -86,6 +88,37 @@ TEST(LayerShear, FrictionlessConsolidationPacksDenserAndRestoresTheFriction) {
   // The shear then meets the grains' friction.
   const ShearRecord r = shear(frictionless, 0.05, 20e-6);
   EXPECT_GT(r.rows.back().mu, 0.05);
+}
+
+// mu is the paper's tau / sigma with sigma the applied stress; the measured force ratio is kept
+// beside it; porosity counts the volume between the plates' contact surfaces, one mean plate-grain
+// radius inside their grain-centre planes.
+TEST(LayerShear, MuIsShearStressOverTheAppliedStressAndPorosityExcludesThePlates) {
+  ShearedLayer layer = ShearedLayer::pack(ci_layer(200, 1.2e-3), 1);
+  const LayerLoad load;  // constant_pressure, 500 kPa
+  layer.consolidate(load, ConsolidationParams{});
+  const ShearRecord r = shear(layer, 0.05, 20e-6);
+  const LayerSpec& spec = layer.spec();
+  const double area = spec.length_x * spec.depth_z;
+  const Particles& p = layer.world().particles();
+  double radius[2] = {0, 0}, count[2] = {0, 0};
+  for (std::size_t i = spec.grain_count; i < p.size(); ++i) {
+    radius[p.body[i]] += p.radius[i];
+    count[p.body[i]] += 1;
+  }
+  const double plate_radii = radius[0] / count[0] + radius[1] / count[1];
+  double gouge_volume = 0;
+  for (std::size_t i = 0; i < spec.grain_count; ++i) {
+    gouge_volume += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+  }
+  bool ratio_differs = false;
+  for (const LayerSample& row : r.rows) {
+    EXPECT_DOUBLE_EQ(row.mu, row.shear_stress / load.normal_stress);
+    EXPECT_DOUBLE_EQ(row.force_ratio, row.shear_force / row.normal_force);
+    EXPECT_NEAR(row.porosity, 1 - gouge_volume / (area * (row.thickness - plate_radii)), 1e-12);
+    ratio_differs = ratio_differs || std::abs(row.mu - row.force_ratio) > 1e-3;
+  }
+  EXPECT_TRUE(ratio_differs);  // the plate's normal force is not the load at every sample
 }
 
 TEST(LayerShearSlow, HoldsTheNormalStressAndMuSettlesInAPlausibleRange) {

@@ -104,6 +104,16 @@ void compute_derived(LayerState& state) {
   }
   state.gouge_volume = volume;
   state.mean_diameter = diameter / static_cast<double>(state.spec.grain_count);
+  // The plates' grains follow the gouge's, body 0 (bottom) then body 1 (top).
+  double radius_sum[2] = {0, 0};
+  double grains[2] = {0, 0};
+  for (std::size_t i = state.spec.grain_count; i < p.size(); ++i) {
+    const auto plate = static_cast<std::size_t>(p.body[i]);
+    radius_sum[plate] += p.radius[i];
+    grains[plate] += 1;
+  }
+  state.bottom_plate_mean_radius = radius_sum[kBottomPlate] / grains[kBottomPlate];
+  state.top_plate_mean_radius = radius_sum[kTopPlate] / grains[kTopPlate];
 }
 
 }  // namespace detail

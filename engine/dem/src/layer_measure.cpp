@@ -41,11 +41,13 @@ LayerSample measure_sample(const LayerState& s) {
   // The gouge pushes the plate up (+y) and drags it back (-x) against the shear.
   row.shear_force = -top.contact_force_from_free.x();
   row.normal_force = top.contact_force_from_free.y();
-  row.mu = row.normal_force > 0 ? row.shear_force / row.normal_force : 0;
+  row.mu = row.shear_force / s.load_force();  // tau / sigma (paper, Method)
+  row.force_ratio = row.normal_force > 0 ? row.shear_force / row.normal_force : 0;
   row.normal_stress = row.normal_force / s.area();
   row.shear_stress = row.shear_force / s.area();
   row.thickness = top.position.y() - bottom.position.y();
-  row.porosity = 1 - s.gouge_volume / (s.area() * row.thickness);
+  const double contact_gap = row.thickness - s.bottom_plate_mean_radius - s.top_plate_mean_radius;
+  row.porosity = 1 - s.gouge_volume / (s.area() * contact_gap);
   std::size_t gouge_contacts = 0;
   for (const ContactRecord& c : world.contacts()) {
     if (c.overlap > 0 && c.j >= 0 && static_cast<std::size_t>(c.i) < n &&

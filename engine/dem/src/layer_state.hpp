@@ -46,6 +46,8 @@ struct LayerState {
   // Derived from the particles (recomputed on load):
   double gouge_volume = 0;
   double mean_diameter = 0;
+  double bottom_plate_mean_radius = 0;  // of its grains: their contact surface lies this far
+  double top_plate_mean_radius = 0;     // inside the plane of their centres
 
   double area() const { return spec.length_x * spec.depth_z; }
   double load_force() const {
@@ -61,7 +63,7 @@ struct LayerState {
 
 // Installs the top plate's drive-spring controller (eq.: F_x = k (x_driver - x_plate)).
 void install_drive_controller(LayerState& state, World& world);
-// Recomputes gouge_volume and mean_diameter from the particles.
+// Recomputes gouge_volume, mean_diameter and the plates' mean grain radii from the particles.
 void compute_derived(LayerState& state);
 
 LayerSample measure_sample(const LayerState& state);

@@ -21,7 +21,9 @@ const char* to_string(LayerPhase phase);
 
 // One row of the time series. Forces are those the gouge exerts on the top plate (its contacts
 // with free grains): the shear force resists the motion, so shear_force = -F_x and
-// normal_force = F_y, and mu = shear_force / normal_force.
+// normal_force = F_y. mu is the paper's friction, shear stress over the confining stress
+// (tau / sigma, sigma the applied load over lx lz); force_ratio = F_x / F_y measured beside it
+// (the two differ while the plate accelerates, during slips).
 struct LayerSample {
   std::uint64_t step = 0;
   double time = 0;  // s, since the start of the run (packing)
@@ -30,16 +32,19 @@ struct LayerSample {
   double drive_displacement = 0;  // m, the driver's x since the start of the shear
   double shear_force = 0;         // N
   double normal_force = 0;        // N
-  double mu = 0;                  // shear_force / normal_force (0 when normal_force <= 0)
+  double mu = 0;                  // tau / sigma = shear_force / applied load
+  double force_ratio = 0;         // shear_force / normal_force (0 when normal_force <= 0)
   double normal_stress = 0;       // sigma_n = normal_force / (length_x depth_z), Pa
   double shear_stress = 0;        // tau = shear_force / (length_x depth_z), Pa
   double thickness = 0;           // h, between the plates' grain-centre planes, m
-  double porosity = 0;            // 1 - V_gouge / (length_x h depth_z)
-  double coordination = 0;        // z-bar: 2 x gouge-gouge contacts / gouge grains
-  double kinetic_energy = 0;      // J, gouge grains (translation + rotation)
-  double inertial_number = 0;     // I = (v_drive / h) d_mean / sqrt(sigma_load / rho)
-  double plate_velocity_x = 0;    // m/s, top plate
-  double plate_velocity_y = 0;    // m/s, top plate
+  // 1 - V_gouge / (length_x h_c depth_z), h_c between the plates' contact surfaces: the planes
+  // one mean plate-grain radius inside the grain-centre planes, so no plate grain counts as pore.
+  double porosity = 0;
+  double coordination = 0;      // z-bar: 2 x gouge-gouge contacts / gouge grains
+  double kinetic_energy = 0;    // J, gouge grains (translation + rotation)
+  double inertial_number = 0;   // I = (v_drive / h) d_mean / sqrt(sigma_load / rho)
+  double plate_velocity_x = 0;  // m/s, top plate
+  double plate_velocity_y = 0;  // m/s, top plate
 };
 
 // A snapshot: particle ids are indices; gouge grains come first (0 .. grain_count - 1), then the

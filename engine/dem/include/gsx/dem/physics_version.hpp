@@ -6,7 +6,8 @@
 namespace gsx::dem {
 
 // 1: the first engine. 2: packing in cell order; the contact law in vectorised batches;
-// consolidation's kinetic-energy criterion without rattlers.
-inline constexpr int kPhysicsVersion = 2;
+// consolidation's kinetic-energy criterion without rattlers. 3: mu is the paper's tau / sigma
+// (force_ratio beside it), porosity between the plates' contact surfaces.
+inline constexpr int kPhysicsVersion = 3;
 
 }  // namespace gsx::dem

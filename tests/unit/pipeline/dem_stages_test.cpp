@@ -1,0 +1,134 @@
+// The engine-backed stage kinds (stages/engine_stages.hpp) run directly on a tiny layer, as a
+// worker runs them: each reads only its parameters and its inputs' directories, publishes its
+// artifacts and tables; shear segments continue each other (time, snapshot numbering); a shear
+// segment stopped on request and run again ends with the bytes of one never stopped.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <map>
+
+#include "dag/plan.hpp"
+#include "experiment/experiment.hpp"
+#include "layer/snapshot_file.hpp"
+#include "layer/time_series.hpp"
+#include "stages/engine_stages.hpp"
+#include "util/atomic_file.hpp"
+#include "util/tsv.hpp"
+
+namespace gsx::stages {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+experiment::Experiment tiny_experiment() {
+  return experiment::parse_experiment(R"({
+    "name": "tiny",
+    "base": {
+      "seed": 2,
+      "material": {"youngs_modulus": "20 GPa"},
+      "particles": {"count": 100},
+      "box": {"lx": "1 mm", "ly": "0.5 mm", "lz": "0.5 mm"},
+      "consolidation": {"max_duration": "0.4 ms"},
+      "shear": {"velocity": "50 mm/s", "displacement": "40 um", "segment_displacement": "20 um"},
+      "timestep": "27 ns",
+      "outputs": {"sample_interval": "2.7 us", "snapshot_interval": "0.1 ms"}
+    }
+  })",
+                                      "tiny.json");
+}
+
+class DemStages : public ::testing::Test {
+ protected:
+  fs::path root = fs::temp_directory_path() / ("gsx_dem_stages_" + std::to_string(::getpid()));
+  experiment::Experiment experiment = tiny_experiment();
+  dag::Plan plan = dag::build_plan(experiment, "test");
+  StageKindRegistry kinds;
+  std::atomic<bool> stop{false};
+
+  void SetUp() override { register_engine_stages(kinds); }
+  void TearDown() override { fs::remove_all(root); }
+
+  const dag::Stage& stage(const std::string& role) const {
+    for (const auto& s : plan.stages()) {
+      if (s.placements.front().role == role) return s;
+    }
+    throw std::runtime_error("no stage " + role);
+  }
+
+  // Runs a stage in <workdir>/stages/<key> as the worker would; returns its context.
+  std::unique_ptr<StageContext> run(const fs::path& workdir, const std::string& role) {
+    const dag::Stage& s = stage(role);
+    const StageSpec spec{s.key, s.kind, s.params, s.inputs, 1, "test"};
+    const fs::path dir = workdir / s.key;
+    fs::create_directories(dir);
+    util::write_file_atomically(dir / kStageSpecFile, spec.to_json().dump());
+    std::vector<StageInput> inputs;
+    for (const auto& key : s.inputs) {
+      inputs.push_back(
+          {StageSpec::from_json(json::parse(util::read_text_file(workdir / key / kStageSpecFile))),
+           workdir / key});
+    }
+    auto context = std::make_unique<StageContext>(dir, spec, std::move(inputs), stop);
+    (*kinds.find(s.kind))(*context);
+    return context;
+  }
+
+  void run_chain(const fs::path& workdir) {
+    for (const char* role : {"pack", "consolidate", "shear/0"}) run(workdir, role);
+  }
+};
+
+TEST_F(DemStages, EachKindPublishesItsArtifactsAndTables) {
+  const fs::path w = root / "a";
+  const auto pack = run(w, "pack");
+  ASSERT_EQ(pack->artifacts().size(), 1u);
+  EXPECT_EQ(pack->artifacts()[0].path, "layer.ckpt");
+
+  const auto consolidate = run(w, "consolidate");
+  EXPECT_EQ(consolidate->tables().at("time_series"), "time_series.tsv");
+  const util::TsvTable rows = util::read_tsv(consolidate->directory() / "time_series.tsv");
+  EXPECT_EQ(util::tsv_line(rows.header), layer::time_series_header());
+  EXPECT_GT(rows.rows.size(), 10u);
+
+  const auto first = run(w, "shear/0");
+  const auto second = run(w, "shear/1");
+  const json a = json::parse(util::read_text_file(first->directory() / "segment.json"));
+  const json b = json::parse(util::read_text_file(second->directory() / "segment.json"));
+  EXPECT_EQ(a["first_snapshot"], 0);
+  // Every 3704 steps (0.1 ms) from the start of shear; segments of 14815 steps (0.4 ms).
+  EXPECT_EQ(a["snapshot_count"], 3);
+  EXPECT_EQ(b["first_snapshot"], 3);
+  EXPECT_EQ(b["snapshot_count"], 4);
+  EXPECT_EQ(b["shear_start_time"], a["shear_start_time"]);
+  EXPECT_EQ(b["snapshots"][0], "snapshots/" + layer::snapshot_name(3));
+  const layer::SnapshotData snap =
+      layer::read_snapshot(second->directory() / b["snapshots"][0].get<std::string>());
+  EXPECT_EQ(snap.grain_count, 100u);
+  const auto t0 = util::read_tsv(first->directory() / "time_series.tsv").numbers("time");
+  const auto t1 = util::read_tsv(second->directory() / "time_series.tsv").numbers("time");
+  EXPECT_GT(t1.front(), t0.back());  // one clock since the start of shear
+  EXPECT_NEAR(t0.back() + 2.7e-6, t1.front(), 1e-9);
+  EXPECT_FALSE(fs::exists(second->directory() / "work"));  // the driver's files are gone
+}
+
+TEST_F(DemStages, AStoppedSegmentRunAgainEndsWithTheBytesOfOneNeverStopped) {
+  run_chain(root / "straight");
+  run(root / "straight", "shear/1");
+  run_chain(root / "stopped");
+  stop = true;  // the driver saves a resume point after its first chunk of steps
+  EXPECT_THROW(run(root / "stopped", "shear/1"), StageInterrupted);
+  const fs::path dir = root / "stopped" / stage("shear/1").key;
+  EXPECT_TRUE(fs::exists(dir / "work" / "resume.json"));
+  stop = false;
+  run(root / "stopped", "shear/1");
+  const fs::path straight = root / "straight" / stage("shear/1").key;
+  for (const char* file : {"time_series.tsv", "segment.json", "snapshots/snapshot_000006.tsv"}) {
+    EXPECT_EQ(util::read_text_file(straight / file), util::read_text_file(dir / file)) << file;
+  }
+}
+
+}  // namespace
+}  // namespace gsx::stages
