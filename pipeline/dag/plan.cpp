@@ -96,8 +96,10 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
     }
     std::vector<std::string> events_inputs = shear_keys;
     events_inputs.insert(events_inputs.end(), analyze_keys.begin(), analyze_keys.end());
+    // The snapshot cadence sets the smallest window b-bar's peak is sought in.
+    constexpr std::array<std::string_view, 2> kEventsPaths{"analysis", "outputs.snapshot_interval"};
     events_keys.push_back(
-        make(StageKind::events, c["analysis"], std::move(events_inputs), 1, r, "events"));
+        make(StageKind::events, pick(c, kEventsPaths), std::move(events_inputs), 1, r, "events"));
   }
   json report_params = json::object();
   report_params["experiment"] = experiment.name;

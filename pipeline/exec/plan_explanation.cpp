@@ -20,7 +20,7 @@ std::string why_not_done(const dag::Stage& stage, const experiment::Experiment& 
                          const std::unordered_map<std::string, store::StageRecord>& records) {
   if (const auto it = records.find(stage.key); it != records.end()) {
     const auto& r = it->second;
-    if (r.status == "failed")
+    if (r.status == store::StageStatus::failed)
       return fmt::format("failed before ({} attempt(s)); retry", r.attempts);
     if (r.attempts > 0) return "interrupted; resumes from its newest checkpoint";
   }
@@ -74,7 +74,7 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
         continue;
       }
       const auto it = records.find(stage.key);
-      if (it != records.end() && it->second.status == "done") {
+      if (it != records.end() && it->second.status == store::StageStatus::done) {
         explanation.push_back({i, "done", "artifacts verified"});
       } else {
         explanation.push_back({i, "ingest", "finished; results not yet in the store"});

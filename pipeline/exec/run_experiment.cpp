@@ -35,10 +35,10 @@ extern "C" void on_stop_signal(int) {
   g_stop_signals.fetch_add(1);
 }
 
-enum class State { waiting, running, done, failed, skipped };
+using store::StageStatus;
 
 struct Slot {
-  State state = State::waiting;
+  StageStatus state = StageStatus::pending;
   pid_t pid = 0;
   int failures_here = 0;
   int threads = 1;
@@ -138,11 +138,11 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
     if (manifest) {
       const auto damaged = damaged_artifacts(dir, *manifest);
       if (damaged.empty()) {
-        if (record.status != "done") {
+        if (record.status != StageStatus::done) {
           store.ingest(dir, *manifest, experiment, seed_of(stage, experiment));
           if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir);
         }
-        slots[i].state = State::done;
+        slots[i].state = StageStatus::done;
         continue;
       }
       spdlog::warn("{} ({}): artifact {} does not match its SHA-256; recomputing",
@@ -151,11 +151,11 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       std::filesystem::remove(dir / kManifestFile);
       ++summary.recomputed;
     }
-    if (record.status != "pending") store.mark_status(stage.key, "pending");
+    if (record.status != StageStatus::pending) store.mark_status(stage.key, StageStatus::pending);
   }
 
-  const bool any_waiting = std::any_of(slots.begin(), slots.end(),
-                                       [](const Slot& s) { return s.state == State::waiting; });
+  const bool any_waiting = std::any_of(
+      slots.begin(), slots.end(), [](const Slot& s) { return s.state == StageStatus::pending; });
   if (any_waiting) spdlog::info("running {} with up to {} core(s)", experiment.name, options.jobs);
   ProgressDisplay display(options.terminal, std::chrono::seconds(10));
   int free_threads = options.jobs;
@@ -167,7 +167,7 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
   auto inputs_done = [&](std::size_t i) {
     const auto inputs = plan.input_indices(i);
     return std::all_of(inputs.begin(), inputs.end(),
-                       [&](std::size_t k) { return slots[k].state == State::done; });
+                       [&](std::size_t k) { return slots[k].state == StageStatus::done; });
   };
   auto skip_dependants = [&](std::size_t failed) {
     std::vector<std::size_t> todo{failed};
@@ -175,9 +175,9 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       const std::size_t i = todo.back();
       todo.pop_back();
       for (std::size_t d : plan.dependents(i)) {
-        if (slots[d].state != State::waiting) continue;
-        slots[d].state = State::skipped;
-        store.mark_status(plan.stage(d).key, "skipped",
+        if (slots[d].state != StageStatus::pending) continue;
+        slots[d].state = StageStatus::skipped;
+        store.mark_status(plan.stage(d).key, StageStatus::skipped,
                           "input " + plan.stage(failed).key.substr(0, 12) + " failed");
         todo.push_back(d);
       }
@@ -192,17 +192,17 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       display.clear();
       spdlog::warn("stopping: asking {} running stage(s) to checkpoint and exit", running);
       for (const auto& s : slots) {
-        if (s.state == State::running) ::kill(s.pid, SIGTERM);
+        if (s.state == StageStatus::running) ::kill(s.pid, SIGTERM);
       }
     }
     if (stopping && (signals > 1 || Clock::now() > deadline)) {
       for (const auto& s : slots) {
-        if (s.state == State::running) ::kill(s.pid, SIGKILL);
+        if (s.state == StageStatus::running) ::kill(s.pid, SIGKILL);
       }
     }
     bool launched = false;
     for (std::size_t i = 0; i < plan.size() && !stopping; ++i) {
-      if (slots[i].state != State::waiting) continue;
+      if (slots[i].state != StageStatus::pending) continue;
       const auto& stage = plan.stage(i);
       const int threads = std::min(stage.threads, options.jobs);
       if (threads > free_threads) continue;
@@ -213,7 +213,7 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       argv.push_back("--stage");
       argv.push_back(dir.string());
       slots[i].pid = spawn_child(argv, dir / "stage.log", threads);
-      slots[i].state = State::running;
+      slots[i].state = StageStatus::running;
       slots[i].threads = threads;
       slots[i].started = Clock::now();
       free_threads -= threads;
@@ -223,7 +223,7 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
     }
     while (auto exit = reap_child()) {
       const auto it = std::find_if(slots.begin(), slots.end(), [&](const Slot& s) {
-        return s.state == State::running && s.pid == exit->pid;
+        return s.state == StageStatus::running && s.pid == exit->pid;
       });
       if (it == slots.end()) continue;
       const std::size_t i = static_cast<std::size_t>(it - slots.begin());
@@ -242,27 +242,27 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
         const std::size_t rows =
             store.ingest(dir, *manifest, experiment, seed_of(stage, experiment));
         if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir);
-        it->state = State::done;
+        it->state = StageStatus::done;
         spdlog::info("done: {} in {:.1f} s ({} rows)", name, manifest->worker.wall_seconds, rows);
         continue;
       }
       if (stopping || exit->exit_code == kWorkerInterrupted) {
-        it->state = State::waiting;
-        store.mark_status(stage.key, "pending", "interrupted");
+        it->state = StageStatus::pending;
+        store.mark_status(stage.key, StageStatus::pending, "interrupted");
         spdlog::info("stopped: {} (resumes on the next gsx run)", name);
         continue;
       }
       ++it->failures_here;
       const std::string tail = log_tail(dir / "stage.log", 20);
       if (it->failures_here <= options.retries) {
-        it->state = State::waiting;
-        store.mark_status(stage.key, "pending", tail);
+        it->state = StageStatus::pending;
+        store.mark_status(stage.key, StageStatus::pending, tail);
         spdlog::warn("failed: {} (exit {}), retrying ({} of {})", name, exit->exit_code,
                      it->failures_here, options.retries);
         continue;
       }
-      it->state = State::failed;
-      store.mark_status(stage.key, "failed", tail);
+      it->state = StageStatus::failed;
+      store.mark_status(stage.key, StageStatus::failed, tail);
       spdlog::error("failed: {} (exit {}); log {}:\n{}", name, exit->exit_code,
                     (dir / "stage.log").string(), tail);
       summary.failures.push_back(
@@ -273,7 +273,7 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       // Nothing runs: go on only if a stage came back for a retry and can start now.
       const bool launchable =
           !stopping && std::any_of(slots.begin(), slots.end(), [&](const Slot& s) {
-            return s.state == State::waiting &&
+            return s.state == StageStatus::pending &&
                    inputs_done(static_cast<std::size_t>(&s - slots.data()));
           });
       if (!launchable) break;
@@ -283,9 +283,9 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
       RunProgress progress;
       progress.total = plan.size();
       for (std::size_t i = 0; i < plan.size(); ++i) {
-        if (slots[i].state == State::done) ++progress.done;
-        if (slots[i].state == State::failed) ++progress.failed;
-        if (slots[i].state == State::running) {
+        if (slots[i].state == StageStatus::done) ++progress.done;
+        if (slots[i].state == StageStatus::failed) ++progress.failed;
+        if (slots[i].state == StageStatus::running) {
           progress.running.push_back(read_progress(workdir.stage(plan.stage(i).key),
                                                    dag::describe_stage(plan.stage(i), experiment),
                                                    slots[i].started));
@@ -300,10 +300,10 @@ RunSummary run_experiment(const experiment::Experiment& experiment, const dag::P
   sigaction(SIGTERM, &old_term, nullptr);
 
   for (const auto& s : slots) {
-    if (s.state == State::done) ++summary.done;
-    if (s.state == State::failed) ++summary.failed;
-    if (s.state == State::skipped) ++summary.skipped;
-    if (s.state == State::waiting) ++summary.pending;
+    if (s.state == StageStatus::done) ++summary.done;
+    if (s.state == StageStatus::failed) ++summary.failed;
+    if (s.state == StageStatus::skipped) ++summary.skipped;
+    if (s.state == StageStatus::pending) ++summary.pending;
   }
   summary.interrupted = stopping;
   return summary;

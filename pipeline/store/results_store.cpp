@@ -23,7 +23,7 @@ bool on_network_filesystem(const std::filesystem::path& directory) {
 }
 
 const std::set<std::string> kResultTables{"time_series", "network_measures", "particle_snapshots",
-                                          "slip_events"};
+                                          "slip_events", "slip_statistics"};
 
 std::vector<std::string> split_tabs(const std::string& line) {
   std::vector<std::string> fields;
@@ -182,11 +182,11 @@ void ResultsStore::mark_running(const std::string& key, std::int64_t pid, const 
   s.run();
 }
 
-void ResultsStore::mark_status(const std::string& key, const std::string& status,
+void ResultsStore::mark_status(const std::string& key, StageStatus status,
                                const std::optional<std::string>& error_text) {
   Statement s =
       db_.prepare("UPDATE stages SET status = ?, error_text = ?, pid = NULL WHERE stage_key = ?");
-  s.bind(1, status).bind(2, error_text).bind(3, key);
+  s.bind(1, status_name(status)).bind(2, error_text).bind(3, key);
   s.run();
 }
 
@@ -318,7 +318,9 @@ std::unordered_map<std::string, StageRecord> ResultsStore::stage_records() {
     StageRecord r;
     r.key = s.column_text(0);
     r.kind = s.column_text(1);
-    r.status = s.column_text(2);
+    const auto status = parse_status(s.column_text(2));
+    if (!status) throw SqliteError("stage " + r.key + " has an unknown status " + s.column_text(2));
+    r.status = *status;
     r.attempts = static_cast<int>(s.column_int(3));
     if (!s.is_null(4)) r.progress = s.column_double(4);
     r.host = optional_text(s, 5);

@@ -14,13 +14,14 @@
 #include "experiment/experiment.hpp"
 #include "stages/manifest.hpp"
 #include "store/sqlite.hpp"
+#include "store/stage_status.hpp"
 
 namespace gsx::store {
 
 struct StageRecord {
   std::string key;
   std::string kind;
-  std::string status;  // pending, running, done, failed, skipped
+  StageStatus status = StageStatus::pending;
   int attempts = 0;
   std::optional<double> progress;
   std::optional<std::string> host;
@@ -59,7 +60,7 @@ class ResultsStore {
 
   void mark_running(const std::string& key, std::int64_t pid, const std::string& host,
                     const std::string& now);
-  void mark_status(const std::string& key, const std::string& status,
+  void mark_status(const std::string& key, StageStatus status,
                    const std::optional<std::string>& error_text = std::nullopt);
   void set_progress(const std::string& key, double fraction);
   // In one transaction: the stage's rows (replacing any earlier ones), artifacts, provenance and

@@ -1,11 +1,14 @@
 #pragma once
-// The contact law of hertz_history.hpp (the paper's eqs. (3)-(8)) for kContactBatch particle
-// pairs at once. The pairs' data sit in lane arrays and every step is branch-free, so the
-// compiler evaluates all lanes with vector instructions: the square roots and divisions of one
-// contact then overlap with those of the others instead of forming one long dependency chain.
-// Every lane runs the same instructions, so a contact's result does not depend on which batch
-// (or thread) it falls in; callers pad a short batch by repeating a contact.
+// The contact law of hertz_history.hpp (the paper's eqs. (3)-(8), its contact_law) for
+// kContactBatch particle pairs at once: each lane computes its pair's geometry and runs the law.
+// The pairs' data sit in lane arrays and every step is branch-free, so the compiler evaluates all
+// lanes with vector instructions: the square roots and divisions of one contact then overlap with
+// those of the others instead of forming one long dependency chain. Every lane runs the same
+// instructions, so a contact's result does not depend on which batch (or thread) it falls in;
+// callers pad a short batch by repeating a contact.
 #include <cmath>
+
+#include "gsx/dem/hertz_history.hpp"
 
 namespace gsx::dem::detail {
 
@@ -41,55 +44,21 @@ inline void evaluate_contact_batch(ContactBatch& b, double dt, bool update_histo
     // Lever arms to the contact point (LIGGGHTS' cri, crj).
     const double ai = ri - 0.5 * overlap;
     const double aj = rj - 0.5 * overlap;
-    const double vx = b.velocity[0][l], vy = b.velocity[1][l], vz = b.velocity[2][l];
-    const double vn = vx * nx + vy * ny + vz * nz;
     // Contact-point velocity from rotation: n x (a_i w_i + a_j w_j).
     const double sx = ai * b.spin_i[0][l] + aj * b.spin_j[0][l];
     const double sy = ai * b.spin_i[1][l] + aj * b.spin_j[1][l];
     const double sz = ai * b.spin_i[2][l] + aj * b.spin_j[2][l];
-    const double vtx = vx - vn * nx + (ny * sz - nz * sy);
-    const double vty = vy - vn * ny + (nz * sx - nx * sz);
-    const double vtz = vz - vn * nz + (nx * sy - ny * sx);
     const double r_eff = ri * rj / (ri + rj);  // R*
-    const double sqrt_rd = std::sqrt(r_eff * overlap);
-    const double kn = (4.0 / 3.0) * b.youngs[l] * sqrt_rd;                                // eq. (5)
-    const double kt = 8.0 * b.shear[l] * sqrt_rd;                                         // eq. (6)
-    const double cn = b.damping[l] * std::sqrt(2.0 * b.youngs[l] * sqrt_rd * b.mass[l]);  // (7)
-    const double fn = kn * overlap - cn * vn;                                             // eq. (3)
-    // Tangential spring (eq. 4): history grows by v_t dt and stays in the tangent plane.
-    double xx = b.xi[0][l], xy = b.xi[1][l], xz = b.xi[2][l];
-    if (update_history) {
-      xx += vtx * dt;
-      xy += vty * dt;
-      xz += vtz * dt;
-      const double along = xx * nx + xy * ny + xz * nz;
-      xx -= along * nx;
-      xy -= along * ny;
-      xz -= along * nz;
-    }
-    const double spring2 = kt * kt * (xx * xx + xy * xy + xz * xz);
-    const double cap = b.friction[l] * std::abs(fn);
-    // Coulomb cap: a sliding contact's spring is truncated to mu |F_n| and undamped.
-    const bool sliding = spring2 > cap * cap;
-    const double scale = sliding ? cap / std::sqrt(spring2) : 1.0;
-    const double ct = sliding ? 0.0 : b.damping_ratio[l] * cn;  // eq. (8) while sticking
-    double ftx = -kt * xx * scale - ct * vtx;
-    double fty = -kt * xy * scale - ct * vty;
-    double ftz = -kt * xz * scale - ct * vtz;
-    xx = sliding ? -ftx / kt : xx;
-    xy = sliding ? -fty / kt : xy;
-    xz = sliding ? -ftz / kt : xz;
-    // Friction 0 means no tangential force and no history at all.
-    const bool frictionless = b.friction[l] == 0.0;
-    ftx = frictionless ? 0.0 : ftx;
-    fty = frictionless ? 0.0 : fty;
-    ftz = frictionless ? 0.0 : ftz;
-    b.xi[0][l] = frictionless ? 0.0 : xx;
-    b.xi[1][l] = frictionless ? 0.0 : xy;
-    b.xi[2][l] = frictionless ? 0.0 : xz;
-    b.force[0][l] = fn * nx + ftx;
-    b.force[1][l] = fn * ny + fty;
-    b.force[2][l] = fn * nz + ftz;
+    const ContactLawResult r =
+        contact_law(b.youngs[l], b.shear[l], b.damping[l], b.friction[l], b.damping_ratio[l], nx,
+                    ny, nz, overlap, b.velocity[0][l], b.velocity[1][l], b.velocity[2][l],
+                    ny * sz - nz * sy, nz * sx - nx * sz, nx * sy - ny * sx, r_eff, b.mass[l], dt,
+                    update_history, b.xi[0][l], b.xi[1][l], b.xi[2][l]);
+    const double ftx = r.tangential[0], fty = r.tangential[1], ftz = r.tangential[2];
+    const double fn = r.normal;
+    b.force[0][l] = r.force[0];
+    b.force[1][l] = r.force[1];
+    b.force[2][l] = r.force[2];
     // Torques: -a (n x F_t) on each particle.
     const double armx = ny * ftz - nz * fty;
     const double army = nz * ftx - nx * ftz;

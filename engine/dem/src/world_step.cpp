@@ -8,21 +8,6 @@
 
 namespace gsx::dem {
 
-namespace {
-
-// Wraps one coordinate into [lo, hi) and counts the crossing in `image`.
-inline void wrap_coordinate(double& x, double lo, double hi, std::int32_t& image) {
-  if (x < hi && x >= lo) return;
-  const double l = hi - lo;
-  const double k = std::floor((x - lo) / l);
-  x -= k * l;
-  if (x >= hi) x -= l;  // rounding at the upper edge
-  if (x < lo) x = lo;
-  image += static_cast<std::int32_t>(k);
-}
-
-}  // namespace
-
 void World::step() {
   if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
   const double moved_squared = kick_drift_place();  // steps 1-4
@@ -92,9 +77,7 @@ double World::kick_drift_place() {
       v[i] += (h / m[i]) * f[i];
       w[i] += (h / inertia[i]) * t[i];
       x[i] += dt * v[i];
-      for (int a = 0; a < 3; ++a) {
-        if (box.periodic[a]) wrap_coordinate(x[i][a], box.lo[a], box.hi[a], image[i][a]);
-      }
+      box.wrap(x[i], image[i]);
       if (measure) {
         moved = std::max(moved,
                          neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i], box));
@@ -147,28 +130,17 @@ void World::wrap_free_particles() {
   Particles& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.body[i] >= 0) continue;
-    for (int a = 0; a < 3; ++a) {
-      if (box.periodic[a]) wrap_coordinate(p.position[i][a], box.lo[a], box.hi[a], p.image[i][a]);
-    }
+    box.wrap(p.position[i], p.image[i]);
   }
 }
 
 // Member k of body b: x = wrap(X + offset) (its image counter from the wrap), v = V, w = 0.
 void World::place_member(const RigidBody& b, std::size_t k) {
-  const Box& box = params_.box;
   Particles& p = particles_;
   const std::int32_t i = b.members[k];
   Vec3 x = b.position + b.member_offsets[k];
   std::array<std::int32_t, 3> image{0, 0, 0};
-  for (int a = 0; a < 3; ++a) {
-    if (!box.periodic[a]) continue;
-    const double l = box.hi[a] - box.lo[a];
-    const double c = std::floor((x[a] - box.lo[a]) / l);
-    x[a] -= c * l;
-    if (x[a] >= box.hi[a]) x[a] -= l;
-    if (x[a] < box.lo[a]) x[a] = box.lo[a];
-    image[a] = static_cast<std::int32_t>(c);
-  }
+  params_.box.wrap(x, image);
   p.position[i] = x;
   p.image[i] = image;
   p.velocity[i] = b.velocity;

@@ -1,6 +1,8 @@
-// The batched contact law (src/contact_batch.hpp) against the scalar one (hertz_history.hpp) on
-// random contacts that stick, slide and have no friction; and a lane's result does not depend
-// on what the other lanes hold (the property that keeps 1 and 2 threads bit-identical).
+// The batched pair path (src/contact_batch.hpp) against the scalar path the walls use
+// (evaluate_hertz_history): one law (contact_law) under both, so for the same geometry the two
+// give the same bits; on random contacts that stick, slide and have no friction they agree to
+// the rounding of the geometry each computes. And a lane's result does not depend on what the
+// other lanes hold (the property that keeps 1 and 2 threads bit-identical).
 #include "contact_batch.hpp"
 
 #include <gtest/gtest.h>
@@ -148,6 +150,48 @@ TEST(ContactBatch, ALaneDoesNotDependOnItsNeighbours) {
       EXPECT_EQ(std::memcmp(&alone.torque_i[a][0], &mixed.torque_i[a][lane], sizeof(double)), 0);
     }
   }
+}
+
+// Contacts whose geometry has one rounding only: the normal along y and |d| a power of two, so
+// both paths see the same n, delta, lever arms and spin term, and must give the same bits.
+TEST(ContactBatch, GivesTheBitsOfTheScalarPathForTheSameGeometry) {
+  std::mt19937_64 rng(3);
+  int sliding = 0;
+  for (int round = 0; round < 50; ++round) {
+    ContactBatch batch;
+    RandomContact contacts[kContactBatch];
+    for (int l = 0; l < kContactBatch; ++l) {
+      RandomContact& c = contacts[l];
+      c = random_contact(rng);
+      c.d = Vec3(0.0, std::ldexp(1.0, -13), 0.0);  // 122 um, between 90 and 150 um
+      c.radius_i = 0.5 * c.d.y() * (1.0 + 0.004 * (l + 1));
+      c.radius_j = 0.5 * c.d.y() * (1.0 + 0.002 * (l + 1));
+      c.spin_j = Vec3::Zero();
+      put(batch, l, c);
+    }
+    detail::evaluate_contact_batch(batch, 15e-9, true);
+    for (int l = 0; l < kContactBatch; ++l) {
+      const RandomContact& c = contacts[l];
+      ContactKinematics k;
+      k.normal = Vec3::UnitY();
+      k.overlap = c.radius_i + c.radius_j - c.d.y();
+      const double ai = c.radius_i - 0.5 * k.overlap;
+      k.velocity = c.velocity;
+      k.spin_velocity = k.normal.cross(ai * c.spin_i);
+      k.radius = c.radius_i * c.radius_j / (c.radius_i + c.radius_j);
+      k.mass = c.mass;
+      Vec3 xi = c.xi;
+      const ContactForce f = evaluate_hertz_history(c.params, k, 15e-9, true, xi);
+      sliding += f.sliding;
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(f.force[a], batch.force[a][l]) << "lane " << l << " axis " << a;
+        EXPECT_EQ(xi[a], batch.xi[a][l]) << "lane " << l << " axis " << a;
+      }
+      EXPECT_EQ(f.normal, batch.normal_force[l]);
+      EXPECT_EQ(f.tangential.squaredNorm(), batch.tangential_force2[l]);
+    }
+  }
+  EXPECT_GT(sliding, 20);
 }
 
 }  // namespace

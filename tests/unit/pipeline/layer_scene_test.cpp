@@ -14,6 +14,7 @@
 
 #include "layer/layer_simulation.hpp"
 #include "layer/shear_run.hpp"
+#include "scene/scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/tsv.hpp"
 
@@ -102,6 +103,17 @@ TEST(LayerScene, KeysOfTheEarlierFormatNameTheirNewSpelling) {
         "/layer/shear/duration: replaced by /layer/shear/displacement",
         "/layer/material: is the material itself now"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+  }
+}
+
+TEST(ShippedScenes, AllValidate) {
+  for (const auto& entry : fs::directory_iterator(fs::path(GSX_EXPERIMENTS_DIR) / "scenes")) {
+    const json document = json::parse(util::read_text_file(entry.path()));
+    if (is_layer_scene(document)) {
+      EXPECT_NO_THROW(parse_layer_scene(document, entry.path().string())) << entry.path();
+    } else {
+      EXPECT_NO_THROW(scene::load_scene(entry.path())) << entry.path();
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // bounds the cell grid (particles outside it are still handled, in the edge cells).
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "gsx/dem/types.hpp"
 
@@ -14,6 +15,18 @@ struct Box {
   std::array<bool, 3> periodic{false, false, false};
 
   Vec3 length() const { return hi - lo; }
+  // Wraps x into [lo, hi) on the periodic axes and counts the periods crossed in `image`.
+  void wrap(Vec3& x, std::array<std::int32_t, 3>& image) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a] || (x[a] < hi[a] && x[a] >= lo[a])) continue;
+      const double l = hi[a] - lo[a];
+      const double k = std::floor((x[a] - lo[a]) / l);
+      x[a] -= k * l;
+      if (x[a] >= hi[a]) x[a] -= l;  // rounding at the upper edge
+      if (x[a] < lo[a]) x[a] = lo[a];
+      image[a] += static_cast<std::int32_t>(k);
+    }
+  }
   // The minimum-image of a separation d (|d_a| < L_a on periodic axes).
   Vec3 minimum_image(Vec3 d) const {
     for (int a = 0; a < 3; ++a) {

@@ -1,6 +1,7 @@
 #pragma once
-// The contact law: the paper's eqs. (3)-(8), which are LIGGGHTS' `model hertz tangential history`.
-// A stateless evaluator over plain structs; the loops over contacts live in World only.
+// The contact law: the paper's eqs. (3)-(8), which are LIGGGHTS' `model hertz tangential history`,
+// written once (contact_law) for grain pairs and walls alike. Stateless; the loops over contacts
+// live in World only.
 //
 //   F_n = k_n delta - c_n v_n                 (eq. 3; v_n < 0 approaching; may turn attractive
 //                                              at the end of a damped contact, as LIGGGHTS)
@@ -38,49 +39,93 @@ struct ContactForce {
   bool sliding = false;  // Coulomb cap active
 };
 
-// Evaluates one contact. `xi` is the tangential history (in/out); it is incremented by v_t dt
-// when update_history is true (false only for the force evaluation at set-up, as LIGGGHTS).
+// The law on plain numbers, for one contact: the one body of the contact law, inlined both into
+// the vectorised pair batches (src/contact_batch.hpp, one lane each) and into the scalar
+// evaluator below (walls), so pairs and walls run the same instructions. Inputs are seen from
+// particle i: unit normal n from the partner towards i, overlap delta, relative velocity
+// v = v_i - v_j, the rotational part of the contact-point velocity s = n x (a_i w_i + a_j w_j),
+// R*, m*. `x` is the tangential history (in/out).
+struct ContactLawResult {
+  double force[3];       // on i, normal + tangential
+  double tangential[3];  // tangential part
+  double normal;         // signed F_n (positive = repulsive), including damping
+  double kn, kt;         // eqs. (5), (6)
+  bool sliding;          // Coulomb cap active
+};
+
+[[gnu::always_inline]] inline ContactLawResult contact_law(
+    double youngs, double shear, double damping, double friction, double damping_ratio, double nx,
+    double ny, double nz, double overlap, double vx, double vy, double vz, double sx, double sy,
+    double sz, double r_eff, double mass, double dt, bool update_history, double& xx, double& xy,
+    double& xz) {
+  const double vn = vx * nx + vy * ny + vz * nz;
+  const double vtx = vx - vn * nx + sx;
+  const double vty = vy - vn * ny + sy;
+  const double vtz = vz - vn * nz + sz;
+  const double sqrt_rd = std::sqrt(r_eff * overlap);
+  const double kn = (4.0 / 3.0) * youngs * sqrt_rd;                      // eq. (5)
+  const double kt = 8.0 * shear * sqrt_rd;                               // eq. (6)
+  const double cn = damping * std::sqrt(2.0 * youngs * sqrt_rd * mass);  // eq. (7)
+  const double fn = kn * overlap - cn * vn;                              // eq. (3)
+  // Tangential spring (eq. 4): history grows by v_t dt and stays in the tangent plane.
+  double hx = xx, hy = xy, hz = xz;
+  if (update_history) {
+    hx += vtx * dt;
+    hy += vty * dt;
+    hz += vtz * dt;
+    const double along = hx * nx + hy * ny + hz * nz;
+    hx -= along * nx;
+    hy -= along * ny;
+    hz -= along * nz;
+  }
+  const double spring2 = kt * kt * (hx * hx + hy * hy + hz * hz);
+  const double cap = friction * std::abs(fn);
+  // Coulomb cap: a sliding contact's spring is truncated to mu |F_n| and undamped.
+  const bool sliding = spring2 > cap * cap;
+  const double scale = sliding ? cap / std::sqrt(spring2) : 1.0;
+  const double ct = sliding ? 0.0 : damping_ratio * cn;  // eq. (8) while sticking
+  double ftx = -kt * hx * scale - ct * vtx;
+  double fty = -kt * hy * scale - ct * vty;
+  double ftz = -kt * hz * scale - ct * vtz;
+  hx = sliding ? -ftx / kt : hx;
+  hy = sliding ? -fty / kt : hy;
+  hz = sliding ? -ftz / kt : hz;
+  // Friction 0 means no tangential force and no history at all.
+  const bool frictionless = friction == 0.0;
+  ftx = frictionless ? 0.0 : ftx;
+  fty = frictionless ? 0.0 : fty;
+  ftz = frictionless ? 0.0 : ftz;
+  xx = frictionless ? 0.0 : hx;
+  xy = frictionless ? 0.0 : hy;
+  xz = frictionless ? 0.0 : hz;
+  return {{fn * nx + ftx, fn * ny + fty, fn * nz + ftz},
+          {ftx, fty, ftz},
+          fn,
+          kn,
+          kt,
+          sliding && !frictionless};
+}
+
+// Evaluates one contact given as vectors (the walls' loop, tests). `xi` is the tangential
+// history (in/out); it is incremented by v_t dt when update_history is true (false only for the
+// force evaluation at set-up, as LIGGGHTS).
 [[gnu::always_inline]] inline ContactForce evaluate_hertz_history(const HertzHistoryParams& p,
                                                                   const ContactKinematics& c,
                                                                   double dt, bool update_history,
                                                                   Vec3& xi) {
-  ContactForce out;
   const Vec3& n = c.normal;
-  const double vn = c.velocity.dot(n);
-  const Vec3 vt = c.velocity - vn * n + c.spin_velocity;
-  const double sqrt_rd = std::sqrt(c.radius * c.overlap);
-  const double kn = (4.0 / 3.0) * p.youngs_modulus * sqrt_rd;
-  const double kt = 8.0 * p.shear_modulus * sqrt_rd;
-  // c = A sqrt(S m*) with S = 2 Y* sqrt(R* delta) (normal) or 8 G* sqrt(R* delta) (tangential).
-  const double cn = p.damping_prefactor * std::sqrt(2.0 * p.youngs_modulus * sqrt_rd * c.mass);
-  const double fn = kn * c.overlap - cn * vn;
-  out.normal = fn;
-  out.kn = kn;
-  out.kt = kt;
-  out.force = fn * n;
-  if (p.friction == 0) {
-    xi.setZero();
-    out.tangential.setZero();
-    return out;
-  }
-  if (update_history) {
-    xi += vt * dt;
-    xi -= xi.dot(n) * n;
-  }
-  Vec3 ft = -kt * xi;
-  const double spring2 = kt * kt * xi.squaredNorm();
-  const double cap = p.friction * std::abs(fn);
-  if (spring2 > cap * cap) {
-    out.sliding = true;
-    // spring2 > 0 here since cap >= 0.
-    ft *= cap / std::sqrt(spring2);
-    xi = -ft / kt;
-  } else {
-    const double ct = p.tangential_damping_ratio * cn;  // = A sqrt(8 G* m* sqrt(R* delta))
-    ft -= ct * vt;
-  }
-  out.tangential = ft;
-  out.force += ft;
+  const ContactLawResult r = contact_law(
+      p.youngs_modulus, p.shear_modulus, p.damping_prefactor, p.friction,
+      p.tangential_damping_ratio, n.x(), n.y(), n.z(), c.overlap, c.velocity.x(), c.velocity.y(),
+      c.velocity.z(), c.spin_velocity.x(), c.spin_velocity.y(), c.spin_velocity.z(), c.radius,
+      c.mass, dt, update_history, xi.x(), xi.y(), xi.z());
+  ContactForce out;
+  out.force = Vec3(r.force[0], r.force[1], r.force[2]);
+  out.tangential = Vec3(r.tangential[0], r.tangential[1], r.tangential[2]);
+  out.normal = r.normal;
+  out.kn = r.kn;
+  out.kt = r.kt;
+  out.sliding = r.sliding;
   return out;
 }
 
