@@ -72,6 +72,13 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
     errors.add(where(run, "outputs.sample_interval"),
                fmt::format("must be at least the timestep {:g} s{}", dt, in_run));
   }
+  const double slip_interval = c["outputs"]["slip_snapshot_interval"].get<double>();
+  if (slip_interval > 0 && slip_interval < sample_interval) {
+    errors.add(where(run, "outputs.slip_snapshot_interval"),
+               fmt::format("must be 0 or at least the sample interval {:g} s (slips are followed "
+                           "sample by sample){}",
+                           sample_interval, in_run));
+  }
   if (snapshot_interval < sample_interval) {
     errors.add(
         where(run, "outputs.snapshot_interval"),

@@ -61,13 +61,19 @@ dem::ShearParams shear(const json& c) {
   return params;
 }
 
+SlipSampling slip_sampling(const json& c) {
+  const json& o = c.at("outputs");
+  return {o.at("slip_snapshot_interval").get<double>(), o.at("slip_trigger_drop").get<double>()};
+}
+
 LayerConfig layer_config(const json& c) {
   return {packing(c),
           loading(c),
           consolidation(c),
           shear(c),
           c.at("shear").at("displacement").get<double>(),
-          c.at("shear").at("segment_displacement").get<double>()};
+          c.at("shear").at("segment_displacement").get<double>(),
+          slip_sampling(c)};
 }
 
 }  // namespace gsx::layer

@@ -31,6 +31,14 @@ inline constexpr std::array<std::string_view, 3> kShearPaths{"shear.velocity",
                                                              "shear.drive_stiffness", "outputs"};
 dem::ShearParams shear(const nlohmann::json& configuration);
 
+// Snapshots through slips (outputs.slip_snapshot_interval, outputs.slip_trigger_drop): read
+// by the shear run driver (layer/shear_run.hpp), not the engine; part of kShearPaths' outputs.
+struct SlipSampling {
+  double interval = 0;      // s; 0: off
+  double trigger_drop = 0;  // of mu
+};
+SlipSampling slip_sampling(const nlohmann::json& configuration);
+
 struct LayerConfig {
   dem::LayerSpec spec;
   dem::LayerLoad load;
@@ -38,6 +46,7 @@ struct LayerConfig {
   dem::ShearParams shear;
   double displacement = 0;          // m, the whole shear (shear.displacement)
   double segment_displacement = 0;  // m, between checkpoints (shear.segment_displacement)
+  SlipSampling slip_sampling;
 };
 
 LayerConfig layer_config(const nlohmann::json& configuration);

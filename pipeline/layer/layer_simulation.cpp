@@ -106,7 +106,7 @@ LayerSimulationSummary simulate_layer(const LayerScene& scene, const fs::path& d
     if (percent / 10 > reported_percent / 10) spdlog::info("shear {}%", percent);
     reported_percent = percent;
   };
-  ShearRunResult run = run_shear(dir, start, control);
+  ShearRunResult run = run_shear(dir, start, control, c.slip_sampling);
 
   run.layer.save(dir / "layer.ckpt");
   remove_resume_point(dir);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -31,7 +33,21 @@ struct Progress {
   std::size_t first_snapshot = 0;
   std::size_t snapshots = 0;
   double time_origin = 0;
+  std::uint64_t last_snapshot_step = 0;  // a regular and a slip snapshot may fall on one step
+  SlipTrigger::State trigger;
 };
+
+json trigger_to_json(const SlipTrigger::State& t) {
+  return {{"started", t.started},
+          {"in_slip", t.in_slip},
+          {"extreme", t.extreme},
+          {"samples_in_slip", t.samples_in_slip}};
+}
+
+SlipTrigger::State trigger_from_json(const json& j) {
+  return {j.at("started").get<bool>(), j.at("in_slip").get<bool>(), j.at("extreme").get<double>(),
+          j.at("samples_in_slip").get<std::uint64_t>()};
+}
 
 std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& control,
                                  Progress& progress) {
@@ -46,6 +62,8 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
   progress.first_snapshot = r["first_snapshot"].get<std::size_t>();
   progress.snapshots = r["snapshots"].get<std::size_t>();
   progress.time_origin = r["time_origin"].get<double>();
+  progress.last_snapshot_step = r["last_snapshot_step"].get<std::uint64_t>();
+  progress.trigger = trigger_from_json(r["slip_trigger"]);
   ShearStart state{
       dem::ShearedLayer::load(dir / r["checkpoint"].get<std::string>(), control.threads),
       progress.steps, progress.first_snapshot, progress.time_origin};
@@ -59,8 +77,39 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
 
 }  // namespace
 
+bool SlipTrigger::update(double mu) {
+  if (!started_) {
+    started_ = true;
+    extreme_ = mu;
+    return false;
+  }
+  if (!in_slip_) {
+    extreme_ = std::max(extreme_, mu);
+    if (mu >= extreme_ - drop_) return false;
+    in_slip_ = true;
+    extreme_ = mu;
+    samples_in_slip_ = 0;
+    return true;
+  }
+  extreme_ = std::min(extreme_, mu);
+  ++samples_in_slip_;
+  if (mu > extreme_ + drop_) {
+    in_slip_ = false;
+    extreme_ = mu;
+    return false;
+  }
+  return samples_in_slip_ % every_ == 0;
+}
+
+void SlipTrigger::restore(const State& s) {
+  started_ = s.started;
+  in_slip_ = s.in_slip;
+  extreme_ = s.extreme;
+  samples_in_slip_ = s.samples_in_slip;
+}
+
 ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>& start,
-                         const ShearRunControl& control) {
+                         const ShearRunControl& control, const SlipSampling& sampling) {
   const fs::path rows_path = dir / "time_series.tsv";
   const fs::path snapshots_dir = dir / "snapshots";
   fs::create_directories(snapshots_dir);
@@ -82,14 +131,29 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   dem::ShearedLayer& layer = state->layer;
 
   TimeSeriesWriter rows(rows_path);
-  dem::LayerCallbacks callbacks;
-  callbacks.on_sample = [&](const dem::LayerSample& s) { rows.write(s, progress.time_origin); };
-  callbacks.on_snapshot = [&](const dem::LayerSnapshot& s) {
+  auto write_snapshot = [&](const dem::LayerSnapshot& s) {
+    if (progress.snapshots > 0 && s.step == progress.last_snapshot_step) return;
     util::write_file_atomically(
         snapshots_dir / snapshot_name(progress.first_snapshot + progress.snapshots),
         format_snapshot(s));
     ++progress.snapshots;
+    progress.last_snapshot_step = s.step;
   };
+  const double sample_interval = layer.shear_params().sample_interval;
+  const bool slip_snapshots = sampling.interval > 0 && sample_interval > 0;
+  SlipTrigger trigger(
+      sampling.trigger_drop,
+      slip_snapshots
+          ? std::max<std::uint64_t>(
+                1, static_cast<std::uint64_t>(std::llround(sampling.interval / sample_interval)))
+          : 1);
+  trigger.restore(progress.trigger);
+  dem::LayerCallbacks callbacks;
+  callbacks.on_sample = [&](const dem::LayerSample& s) {
+    rows.write(s, progress.time_origin);
+    if (slip_snapshots && trigger.update(s.mu)) write_snapshot(layer.snapshot());
+  };
+  callbacks.on_snapshot = write_snapshot;
   callbacks.on_regime_change = [](const dem::RegimeChange& change) {
     if (change.quasi_static) {
       spdlog::info("back in the quasi-static regime at t = {} s (I = {:.2e})", change.time,
@@ -110,6 +174,8 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
                  {"first_snapshot", progress.first_snapshot},
                  {"snapshots", progress.snapshots},
                  {"time_origin", progress.time_origin},
+                 {"last_snapshot_step", progress.last_snapshot_step},
+                 {"slip_trigger", trigger_to_json(trigger.state())},
                  {"rows_bytes", rows.bytes()},
                  {"checkpoint", name}};
     util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");

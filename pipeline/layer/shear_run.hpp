@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "layer/layer_config.hpp"
+
 namespace gsx::layer {
 
 // Where a fresh run starts, asked of the caller when the directory holds no resume point.
@@ -53,9 +55,42 @@ class ShearRunStopped : public std::runtime_error {
   ShearRunStopped() : std::runtime_error("stopped on request; resumes from its checkpoint") {}
 };
 
-// Runs the shear in `directory` from its resume point if it has one, else from start().
+// Runs the shear in `directory` from its resume point if it has one, else from start(). With
+// sampling.interval > 0, snapshots are also taken through every slip (SlipTrigger), numbered with
+// the regular ones in time order.
 ShearRunResult run_shear(const std::filesystem::path& directory,
-                         const std::function<ShearStart()>& start, const ShearRunControl& control);
+                         const std::function<ShearStart()>& start, const ShearRunControl& control,
+                         const SlipSampling& sampling = {});
+
+// Decides, sample by sample from mu, when a slip runs and when to take a snapshot in it: a slip
+// starts when mu has fallen trigger_drop below its highest value since the last slip, and ends
+// when mu has risen trigger_drop above its lowest value since the start; inside, a snapshot at
+// its first sample and every `every` samples. A pure function of the mu samples it is fed, so the
+// snapshots are the same in a resumed run (its state is part of the resume point).
+class SlipTrigger {
+ public:
+  SlipTrigger(double trigger_drop, std::uint64_t every) : drop_(trigger_drop), every_(every) {}
+  // Feeds one sample of mu; true when a snapshot is due at it.
+  bool update(double mu);
+  bool in_slip() const { return in_slip_; }
+
+  struct State {
+    bool started = false;
+    bool in_slip = false;
+    double extreme = 0;  // highest mu since the last slip, or lowest since this one started
+    std::uint64_t samples_in_slip = 0;
+  };
+  State state() const { return {started_, in_slip_, extreme_, samples_in_slip_}; }
+  void restore(const State& s);
+
+ private:
+  double drop_;
+  std::uint64_t every_;
+  bool started_ = false;
+  bool in_slip_ = false;
+  double extreme_ = 0;
+  std::uint64_t samples_in_slip_ = 0;
+};
 
 // Removes the resume point of `directory` (its resume.json and checkpoint).
 void remove_resume_point(const std::filesystem::path& directory);

@@ -52,7 +52,7 @@ void run_shear_stage(StageContext& context) {
   };
   std::optional<layer::ShearRunResult> run;
   try {
-    run.emplace(layer::run_shear(work, start, control));
+    run.emplace(layer::run_shear(work, start, control, layer::slip_sampling(p)));
   } catch (const layer::ShearRunStopped&) {
     throw StageInterrupted();
   }

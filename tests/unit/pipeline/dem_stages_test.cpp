@@ -23,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-experiment::Experiment tiny_experiment() {
-  return experiment::parse_experiment(R"({
+experiment::Experiment tiny_experiment(const json& outputs_too = json::object()) {
+  json d = json::parse(R"({
     "name": "tiny",
     "base": {
       "seed": 2,
@@ -36,8 +36,9 @@ experiment::Experiment tiny_experiment() {
       "timestep": "27 ns",
       "outputs": {"sample_interval": "2.7 us", "snapshot_interval": "0.1 ms"}
     }
-  })",
-                                      "tiny.json");
+  })");
+  d["base"]["outputs"].update(outputs_too);
+  return experiment::parse_experiment(d.dump(), "tiny.json");
 }
 
 class DemStages : public ::testing::Test {
@@ -127,6 +128,39 @@ TEST_F(DemStages, AStoppedSegmentRunAgainEndsWithTheBytesOfOneNeverStopped) {
   const fs::path straight = root / "straight" / stage("shear/1").key;
   for (const char* file : {"time_series.tsv", "segment.json", "snapshots/snapshot_000006.tsv"}) {
     EXPECT_EQ(util::read_text_file(straight / file), util::read_text_file(dir / file)) << file;
+  }
+}
+
+// Snapshots through slips (outputs.slip_snapshot_interval) come on top of the regular ones, in
+// time order, and a stopped and resumed segment takes the same ones.
+TEST_F(DemStages, SlipSnapshotsAreExtraAndTheSameInAResumedSegment) {
+  const std::size_t regular = 4;  // shear/1 without slip snapshots (the test above)
+  experiment =
+      tiny_experiment({{"slip_snapshot_interval", "5.4 us"}, {"slip_trigger_drop", 0.002}});
+  plan = dag::build_plan(experiment, "test");
+  run_chain(root / "straight");
+  const auto straight = run(root / "straight", "shear/1");
+  const json segment = json::parse(util::read_text_file(straight->directory() / "segment.json"));
+  const std::size_t count = segment["snapshot_count"].get<std::size_t>();
+  EXPECT_GT(count, regular);
+  double previous = -1;
+  for (const auto& name : segment["snapshots"]) {
+    const layer::SnapshotData s =
+        layer::read_snapshot(straight->directory() / name.get<std::string>());
+    EXPECT_GT(s.time, previous) << name;
+    previous = s.time;
+  }
+  run_chain(root / "stopped");
+  stop = true;
+  EXPECT_THROW(run(root / "stopped", "shear/1"), StageInterrupted);
+  stop = false;
+  const auto resumed = run(root / "stopped", "shear/1");
+  EXPECT_EQ(util::read_text_file(straight->directory() / "segment.json"),
+            util::read_text_file(resumed->directory() / "segment.json"));
+  for (const auto& name : segment["snapshots"]) {
+    EXPECT_EQ(util::read_text_file(straight->directory() / name.get<std::string>()),
+              util::read_text_file(resumed->directory() / name.get<std::string>()))
+        << name;
   }
 }
 
