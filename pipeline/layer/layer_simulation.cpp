@@ -70,8 +70,6 @@ void consolidate(const LayerScene& scene, const fs::path& dir,
   util::write_file_atomically(dir / "consolidation.tsv", rows);
   layer.save(dir / "consolidated.ckpt");
   summary.consolidated_now = true;
-  summary.consolidation_reached = result.reached;
-  summary.consolidated = f;
 }
 
 }  // namespace

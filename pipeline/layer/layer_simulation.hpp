@@ -33,13 +33,11 @@ struct LayerSimulationOptions {
 };
 
 struct LayerSimulationSummary {
-  bool already_complete = false;      // nothing was run: summary.json was there
-  bool consolidated_now = false;      // this invocation ran the consolidation
-  bool consolidation_reached = true;  // of that consolidation
-  dem::LayerSample consolidated;      // state at its end
-  bool resumed = false;               // the shear continued from a resume point
-  std::uint64_t resumed_at = 0;       // shear steps done before this invocation
-  std::uint64_t shear_steps = 0;      // of the whole shear
+  bool already_complete = false;  // nothing was run: summary.json was there
+  bool consolidated_now = false;  // this invocation ran the consolidation (it logs its end)
+  bool resumed = false;           // the shear continued from a resume point
+  std::uint64_t resumed_at = 0;   // shear steps done before this invocation
+  std::uint64_t shear_steps = 0;  // of the whole shear
   dem::LayerSample final_state;
   double max_inertial_number = 0;
   double ns_per_particle_step = 0;  // of this invocation's shear steps
