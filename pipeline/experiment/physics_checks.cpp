@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <gsx/dem/layer_params.hpp>
 #include <gsx/dem/quasi_static.hpp>
 #include <gsx/dem/timestep.hpp>
 #include <numbers>
@@ -105,7 +106,12 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
   }
 
   // Inertial number I = gamma_dot d / sqrt(P / rho), gamma_dot = v / h (paper, Method).
-  const double pressure = run.normal_force ? *run.normal_force / (lx * lz) : run.confining_stress;
+  const gsx::dem::LayerLoad load =
+      run.normal_force
+          ? gsx::dem::LayerLoad{gsx::dem::LoadingProtocol::kConstantForce, 0, *run.normal_force}
+          : gsx::dem::LayerLoad{gsx::dem::LoadingProtocol::kConstantPressure, run.confining_stress,
+                                0};
+  const double pressure = gsx::dem::applied_stress(load, lx, lz);
   const double d_mean = 0.5 * (d_min + d_max);
   const double inertial =
       gsx::dem::inertial_number(velocity / ly, d_mean, pressure, material.density);

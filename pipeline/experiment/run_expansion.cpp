@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <gsx/dem/layer_params.hpp>
 
 namespace gsx::experiment {
 namespace {
@@ -104,10 +105,12 @@ std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics
             }
             // The reference variant under constant pressure carries sigma times its x-z area.
             const json reference_config = configure(base, *it, point);
+            const dem::LayerLoad reference_load{
+                dem::LoadingProtocol::kConstantPressure,
+                reference_config["loading"]["confining_stress"].get<double>(), 0};
             loading["normal_force"] =
-                reference_config["loading"]["confining_stress"].get<double>() *
-                reference_config["box"]["lx"].get<double>() *
-                reference_config["box"]["lz"].get<double>();
+                dem::applied_load(reference_load, reference_config["box"]["lx"].get<double>(),
+                                  reference_config["box"]["lz"].get<double>());
             run.origins["loading.normal_force"] = "/protocols/" + std::to_string(p) + "/force_from";
           }
         }

@@ -113,6 +113,19 @@ void Statement::reset() {
   sqlite3_clear_bindings(statement_);
 }
 
+std::vector<std::string> Statement::parameter_names() const {
+  std::vector<std::string> names;
+  for (int i = 1; i <= sqlite3_bind_parameter_count(statement_); ++i) {
+    const char* name = sqlite3_bind_parameter_name(statement_, i);
+    if (name != nullptr) names.emplace_back(name);
+  }
+  return names;
+}
+
+int Statement::parameter_index(const std::string& name) const {
+  return sqlite3_bind_parameter_index(statement_, name.c_str());
+}
+
 int Statement::column_count() const {
   return sqlite3_column_count(statement_);
 }

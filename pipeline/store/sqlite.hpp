@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -57,6 +58,10 @@ class Statement {
     return bind(index, std::string_view(value));
   }
   Statement& bind_null(int index);
+  // The statement's named parameters (":run", "@x", "$y" as written; ?NNN and ? have none), in
+  // index order; parameter_index gives a name's 1-based index, 0 when the SQL has no such name.
+  std::vector<std::string> parameter_names() const;
+  int parameter_index(const std::string& name) const;
   template <class T>
   Statement& bind(int index, const std::optional<T>& value) {
     return value ? bind(index, *value) : bind_null(index);

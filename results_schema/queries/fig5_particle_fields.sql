@@ -1,7 +1,11 @@
--- Fig. 5: the per-particle files (x, y, z, radius, b, z_contacts, pe) of the snapshots of the
--- run at 10 MPa, with the stage directory they sit in: stages/<stage_key>/<path>.
-SELECT r.run_label, ps.snapshot, 'stages/' || ps.stage_key || '/' || ps.path AS file, ps.particles
-  FROM runs r JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role LIKE 'analyze/%'
+-- Fig. 5: the per-particle files (x, y, z, radius, b, z_contacts, pe) of one run's snapshots,
+-- with the stage directory they sit in: stages/<stage_key>/<path>.
+-- Parameters (gsx query --param NAME=VALUE; unbound: every one): :experiment, :run (run_label),
+-- e.g. --param 'run=loading.confining_stress=1e+07' for fig3's 10 MPa run.
+SELECT e.name AS experiment, r.run_label, ps.snapshot,
+       'stages/' || ps.stage_key || '/' || ps.path AS file, ps.particles
+  FROM experiments e JOIN runs r ON r.experiment_id = e.experiment_id
+  JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role LIKE 'analyze/%'
   JOIN particle_snapshots ps ON ps.stage_key = rs.stage_key
- WHERE r.confining_stress = 1e7
+ WHERE (:experiment IS NULL OR e.name = :experiment) AND (:run IS NULL OR r.run_label = :run)
  ORDER BY r.run_id, ps.snapshot;

@@ -16,6 +16,7 @@ gtest_discover_tests(test_pipeline_integration PROPERTIES LABELS integration)
 add_executable(test_pipeline_engine_run engine_run_test.cpp gsx_process.cpp)
 target_link_libraries(test_pipeline_engine_run PRIVATE gsx_pipeline GTest::gtest_main
                       gsx_compiler_policy)
-target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET_FILE:gsx>")
+target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET_FILE:gsx>"
+  GSX_QUERIES_DIR="${PROJECT_SOURCE_DIR}/results_schema/queries")
 add_dependencies(test_pipeline_engine_run gsx)
 gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS integration)

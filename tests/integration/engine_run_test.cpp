@@ -70,6 +70,33 @@ TEST_F(EngineRun, RunsEveryStageKindIntoTheStore) {
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM particle_snapshots"),
             count_rows(db, "SELECT count(*) FROM network_measures"));
   EXPECT_TRUE(fs::exists(w / "figures" / "friction_b_base.svg"));
+
+  // Every query shipped for the paper's figures runs on a real workdir, for every experiment and
+  // run (parameters unbound) and filtered to one.
+  int queries = 0;
+  for (const auto& entry : fs::directory_iterator(GSX_QUERIES_DIR)) {
+    if (entry.path().extension() != ".sql") continue;
+    ++queries;
+    const auto all =
+        run_process({kGsx, "query", "-w", w.string(), "--file", entry.path().string()});
+    EXPECT_EQ(all.exit_code, 0) << entry.path() << "\n" << all.output;
+  }
+  EXPECT_GE(queries, 10);
+  const std::string fig2a = std::string(GSX_QUERIES_DIR) + "/fig2a_friction_and_b.sql";
+  const auto mine = run_process({kGsx, "query", "-w", w.string(), "--format", "csv", "--file",
+                                 fig2a, "--param", "experiment=tiny", "--param", "run=base"});
+  ASSERT_EQ(mine.exit_code, 0) << mine.output;
+  EXPECT_NE(mine.output.find("tiny,base,b_mean,"), std::string::npos) << mine.output;
+  const auto other = run_process({kGsx, "query", "-w", w.string(), "--format", "csv", "--file",
+                                  fig2a, "--param", "run=no such run"});
+  EXPECT_EQ(other.output, "experiment,run_label,signal,time,value\n");
+  const auto unknown =
+      run_process({kGsx, "query", "-w", w.string(), "--file", fig2a, "--param", "stress=1e6"});
+  EXPECT_EQ(unknown.exit_code, 3);
+  EXPECT_NE(unknown.output.find("--param stress=1e6: the query has no parameter :stress (it has "
+                                ":experiment, :run)"),
+            std::string::npos)
+      << unknown.output;
 }
 
 TEST_F(EngineRun, KillNineAtSeveralPointsThenResumeIsBitIdentical) {

@@ -70,7 +70,7 @@ double skeleton_kinetic_energy(const detail::LayerState& s) {
 // The consolidation criterion of ConsolidationParams.
 bool at_equilibrium(const detail::LayerState& s, const LayerSample& now) {
   const ConsolidationParams& p = s.consolidation;
-  const double sigma = s.load_force() / s.area();
+  const double sigma = s.applied_stress();
   const double d3 = s.mean_diameter * s.mean_diameter * s.mean_diameter;
   const double energy_scale = static_cast<double>(s.spec.grain_count) * sigma * d3;
   const RigidBody& top = s.world->bodies()[detail::kTopPlate];
@@ -82,17 +82,6 @@ bool at_equilibrium(const detail::LayerState& s, const LayerSample& now) {
 }  // namespace
 
 namespace detail {
-
-void install_drive_controller(LayerState& state, World& world) {
-  LayerState* s = &state;
-  // Spring-slider loading: F_x = k (x_driver - x_plate), evaluated at the positions of the step
-  // being completed (the World calls controllers before the clock advances, hence step + 1).
-  world.set_body_controller(kTopPlate, [s](const World& w, RigidBody& body) {
-    if (s->phase != LayerPhase::kShearing || s->shear.drive_stiffness == 0) return;
-    const double driver = s->plate_x_at_shear_start + s->drive_displacement(w.step_count() + 1);
-    body.external_force.x() = s->shear.drive_stiffness * (driver - body.position.x());
-  });
-}
 
 void compute_derived(LayerState& state) {
   const Particles& p = state.world->particles();
@@ -142,8 +131,7 @@ ConsolidationResult ShearedLayer::consolidate(const LayerLoad& load,
   s.load = load;
   s.consolidation = params;
   World& world = *s.world;
-  RigidBody& top = world.mutable_bodies()[detail::kTopPlate];
-  top.velocity = Vec3(0, -params.compression_speed, 0);
+  detail::begin_descent(world.mutable_bodies()[detail::kTopPlate], params.compression_speed);
   if (params.friction) {
     world.set_pair_friction(detail::kGrainMaterial, detail::kGrainMaterial, *params.friction);
   }
@@ -158,12 +146,8 @@ ConsolidationResult ShearedLayer::consolidate(const LayerLoad& load,
     world.step();
     const std::uint64_t step = world.step_count();
     RigidBody& plate = world.mutable_bodies()[detail::kTopPlate];
-    if (s.phase == LayerPhase::kCompressing &&
-        plate.contact_force_from_free.y() >= s.load_force()) {
-      // The gouge carries the load: from now on the plate is free in y under it.
-      plate.motion[1] = AxisMotion::kFree;
-      plate.velocity.y() = 0;
-      plate.external_force.y() = -s.load_force();
+    if (s.phase == LayerPhase::kCompressing && detail::gouge_carries_load(s, plate)) {
+      detail::release_under_load(s, plate);
       s.phase = LayerPhase::kSettling;
     }
     const bool check =
@@ -206,14 +190,7 @@ void ShearedLayer::start_shear(const ShearParams& params) {
   s.plate_x_at_shear_start = top.position.x();
   s.quasi_static = true;
   s.max_inertial_number = 0;
-  if (params.drive_stiffness > 0) {
-    top.motion[0] = AxisMotion::kFree;  // pulled by the spring (install_drive_controller)
-    top.velocity.x() = 0;
-    top.external_force.x() = 0;
-  } else {
-    top.motion[0] = AxisMotion::kPrescribed;
-    top.velocity.x() = params.velocity;
-  }
+  detail::begin_drive(top, params);
   s.phase = LayerPhase::kShearing;
 }
 

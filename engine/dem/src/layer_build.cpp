@@ -105,7 +105,7 @@ ShearedLayer ShearedLayer::pack(const LayerSpec& spec, int threads) {
     for (std::int32_t m : top_body.members) top_body.mass += world.particles().mass[m];
   }
   world.add_body(top_body);
-  detail::install_drive_controller(*state, world);
+  detail::install_top_plate_control(*state, world);
   world.initialize();
   detail::compute_derived(*state);
   return ShearedLayer(std::move(state));

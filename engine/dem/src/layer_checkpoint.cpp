@@ -126,7 +126,7 @@ ShearedLayer ShearedLayer::load(const std::filesystem::path& checkpoint, int thr
   WorldRestoreOptions options;
   options.threads = threads;
   detail::LayerState* s = state.get();
-  options.before_resume = [s](World& world) { detail::install_drive_controller(*s, world); };
+  options.before_resume = [s](World& world) { detail::install_top_plate_control(*s, world); };
   state->world = read_world_sections(file, options);
   const std::size_t bodies = state->world->bodies().size();
   if (bodies != 2 || state->spec.grain_count >= state->world->particles().size()) {

@@ -63,7 +63,7 @@ LayerSample measure_sample(const LayerState& s) {
   row.kinetic_energy = energy;
   const double drive_speed = s.phase == LayerPhase::kShearing ? s.shear.velocity : 0;
   row.inertial_number = inertial_number(drive_speed / row.thickness, s.mean_diameter,
-                                        s.load_force() / s.area(), s.spec.grain.density);
+                                        s.applied_stress(), s.spec.grain.density);
   row.plate_velocity_x = top.velocity.x();
   row.plate_velocity_y = top.velocity.y();
   return row;

@@ -9,6 +9,7 @@
 
 #include "gsx/dem/layer.hpp"
 #include "gsx/dem/world.hpp"
+#include "top_plate_control.hpp"
 
 namespace gsx::dem::detail {
 
@@ -50,10 +51,8 @@ struct LayerState {
   double top_plate_mean_radius = 0;     // inside the plane of their centres
 
   double area() const { return spec.length_x * spec.depth_z; }
-  double load_force() const {
-    return load.protocol == LoadingProtocol::kConstantPressure ? load.normal_stress * area()
-                                                               : load.normal_force;
-  }
+  double load_force() const { return applied_load(load, spec.length_x, spec.depth_z); }  // N
+  double applied_stress() const { return dem::applied_stress(load, spec.length_x, spec.depth_z); }
   // The driver's x displacement after `step` (the drive moves from the shear start on).
   double drive_displacement(std::uint64_t step) const {
     if (phase != LayerPhase::kShearing) return 0;
@@ -61,8 +60,6 @@ struct LayerState {
   }
 };
 
-// Installs the top plate's drive-spring controller (eq.: F_x = k (x_driver - x_plate)).
-void install_drive_controller(LayerState& state, World& world);
 // Recomputes gouge_volume, mean_diameter and the plates' mean grain radii from the particles.
 void compute_derived(LayerState& state);
 

@@ -81,6 +81,7 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
 
   // Two passes over the same candidates: count, then fill; each particle's block is then sorted.
   pair_begin_.assign(n + 1, 0);
+  const PeriodicImage minimum_image(box);
   const auto visit = [&](std::size_t i, auto&& emit) {
     const int ci = particle_cell_[i];
     const int cx = ci % grid.n[0];
@@ -101,7 +102,7 @@ void NeighborList::build(const Particles& particles, const Box& box, double skin
             const std::int32_t j = cell_particles_[s];
             if (j <= static_cast<std::int32_t>(i)) continue;
             if (bi >= 0 && particles.body[j] == bi) continue;
-            const Vec3 d = box.minimum_image(particles.position[j] - xi);
+            const Vec3 d = minimum_image(particles.position[j] - xi);
             const double cut = ri + particles.radius[j];
             if (d.squaredNorm() < cut * cut) emit(j);
           }

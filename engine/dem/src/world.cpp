@@ -182,8 +182,7 @@ void World::prepare() {
   validate();
   build_pair_params();
   const std::size_t n = particles_.size();
-  wall_xi_.assign(n * walls_.size(), Vec3::Zero());
-  wall_touching_.assign(n * walls_.size(), 0);
+  history_.reset_walls(n, walls_.size());
   wall_scalars_.assign(n * walls_.size(), ContactScalars{});
   force_from_free_.assign(n, Vec3::Zero());
   initialized_ = true;
@@ -201,7 +200,7 @@ void World::initialize() {
 void World::resume() {
   prepare();
   rebuild_neighbors();
-  apply_pending_history();
+  history_.apply_pending(neighbors_, particles_.size());
   records_valid_ = false;
 }
 

@@ -43,8 +43,8 @@ void World::compute_forces(bool update_history) {
   const std::int32_t* const body = particles_.body.data();
   const HertzHistoryParams* const params = pair_params_.data();
   const HertzHistoryParams* const wall_params = wall_params_.data();
-  Vec3* const xi = pair_xi_.data();
-  std::uint8_t* const touching = pair_touching_.data();
+  Vec3* const xi = history_.pair_xi();
+  std::uint8_t* const touching = history_.pair_touching();
   Vec3* const pair_force = pair_force_.data();
   Vec3* const pair_torque_i = pair_torque_i_.data();
   Vec3* const pair_torque_j = pair_torque_j_.data();
@@ -52,8 +52,8 @@ void World::compute_forces(bool update_history) {
   std::int32_t* const touching_now = touching_pairs_.data();
   const std::size_t nw = walls_.size();
   const Wall* const walls = walls_.data();
-  Vec3* const wall_xi = wall_xi_.data();
-  std::uint8_t* const wall_touching = wall_touching_.data();
+  Vec3* const wall_xi = history_.wall_xi();
+  std::uint8_t* const wall_touching = history_.wall_touching();
   ContactScalars* const wall_scalars = wall_scalars_.data();
   Vec3* const wall_force = wall_force_.data();
   Vec3* const wall_torque = wall_torque_.data();

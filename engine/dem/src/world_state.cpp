@@ -7,28 +7,12 @@
 namespace gsx::dem {
 
 std::vector<ContactHistoryEntry> World::contact_history() const {
-  std::vector<ContactHistoryEntry> out;
-  const auto& begin = neighbors_.pair_begin();
-  const auto& second = neighbors_.second();
-  const std::size_t nw = walls_.size();
-  for (std::size_t i = 0; i + 1 < begin.size(); ++i) {
-    for (std::int32_t q = begin[i]; q < begin[i + 1]; ++q) {
-      if (pair_touching_[q]) out.push_back({static_cast<std::int32_t>(i), second[q], pair_xi_[q]});
-    }
-    for (std::size_t k = 0; k < nw; ++k) {
-      const std::size_t slot = i * nw + k;
-      if (wall_touching_[slot]) {
-        out.push_back(
-            {static_cast<std::int32_t>(i), wall_partner(static_cast<int>(k)), wall_xi_[slot]});
-      }
-    }
-  }
-  return out;
+  return history_.entries(neighbors_);
 }
 
 void World::restore_contact_history(std::span<const ContactHistoryEntry> entries) {
   if (initialized_) throw ConfigError("restore_contact_history after initialize() or resume()");
-  pending_history_.assign(entries.begin(), entries.end());
+  history_.set_pending(entries);
 }
 
 std::vector<ContactRecord> World::contacts() const {
@@ -39,9 +23,10 @@ std::vector<ContactRecord> World::contacts() const {
   const auto& second = neighbors_.second();
   const std::size_t nw = walls_.size();
   const int nm = materials_.size();
+  const PeriodicImage minimum_image(params_.box);
   for (std::size_t i = 0; i + 1 < begin.size(); ++i) {
     for (std::int32_t q = begin[i]; q < begin[i + 1]; ++q) {
-      if (!pair_touching_[q]) continue;
+      if (!history_.pair_touches(static_cast<std::size_t>(q))) continue;
       const std::int32_t j = second[q];
       const ContactScalars& s = pair_scalars_[q];
       const HertzHistoryParams& params = pair_params_[p.material[i] * nm + p.material[j]];
@@ -54,13 +39,13 @@ std::vector<ContactRecord> World::contacts() const {
       r.ft = std::sqrt(s.ft_squared);
       r.kn = (4.0 / 3.0) * params.youngs_modulus * sqrt_rd;
       r.kt = 8.0 * params.shear_modulus * sqrt_rd;
-      r.normal = params_.box.minimum_image(p.position[i] - p.position[j]).normalized();
+      r.normal = minimum_image(p.position[i] - p.position[j]).normalized();
       r.force = pair_force_[q];
       out.push_back(r);
     }
     for (std::size_t k = 0; k < nw; ++k) {
       const std::size_t slot = i * nw + k;
-      if (!wall_touching_[slot]) continue;
+      if (!history_.wall_touches(slot)) continue;
       const ContactScalars& s = wall_scalars_[slot];
       const HertzHistoryParams& params = wall_params_[k * nm + p.material[i]];
       const double sqrt_rd = std::sqrt(p.radius[i] * s.overlap);

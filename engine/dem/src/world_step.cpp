@@ -1,5 +1,5 @@
 // The time loop (velocity Verlet) in the order documented in world.hpp, and the neighbour-list
-// update that hands the tangential history over from the old list to the new one.
+// update (the history store hands the tangential history over to the new list).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,6 +55,7 @@ double World::kick_drift_place() {
   }
   const double h = 0.5 * params_.timestep;
   const Box box = params_.box;
+  const PeriodicImage minimum_image(box);
   Vec3* const x = particles_.position.data();
   Vec3* const v = particles_.velocity.data();
   Vec3* const w = particles_.angular_velocity.data();
@@ -79,8 +80,8 @@ double World::kick_drift_place() {
       x[i] += dt * v[i];
       box.wrap(x[i], image[i]);
       if (measure) {
-        moved = std::max(moved,
-                         neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i], box));
+        moved = std::max(moved, neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i],
+                                                                minimum_image));
       }
     }
     for (const RigidBody& b : bodies_) {
@@ -90,8 +91,8 @@ double World::kick_drift_place() {
         const std::int32_t i = b.members[static_cast<std::size_t>(k)];
         place_member(b, static_cast<std::size_t>(k));
         if (measure) {
-          moved = std::max(moved,
-                           neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i], box));
+          moved = std::max(moved, neighbors_.squared_displacement(static_cast<std::size_t>(i), x[i],
+                                                                  minimum_image));
         }
       }
     }
@@ -154,15 +155,10 @@ void World::place_members() {
 }
 
 void World::rebuild_neighbors() {
-  // Keep the old list's history to hand it over.
-  old_second_ = neighbors_.second();
-  old_pair_begin_ = neighbors_.pair_begin();
-  old_xi_.swap(pair_xi_);
-  old_touching_.swap(pair_touching_);
+  history_.keep_for_hand_over(neighbors_);
   neighbors_.build(particles_, params_.box, params_.skin, threads_);
+  history_.hand_over(neighbors_, threads_);
   const std::size_t pairs = neighbors_.pair_count();
-  pair_xi_.assign(pairs, Vec3::Zero());
-  pair_touching_.assign(pairs, 0);
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);
   pair_torque_j_.resize(pairs);
@@ -171,53 +167,6 @@ void World::rebuild_neighbors() {
   touching_pairs_.resize(pairs);
   wall_force_.resize(particles_.size() * walls_.size());
   wall_torque_.resize(particles_.size() * walls_.size());
-  if (old_pair_begin_.size() != particles_.size() + 1) return;  // first build
-  const std::int32_t* begin = neighbors_.pair_begin().data();
-  const std::int32_t* second = neighbors_.second().data();
-  const long long n = static_cast<long long>(particles_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
-  for (long long i = 0; i < n; ++i) {
-    std::int32_t o = old_pair_begin_[i];
-    const std::int32_t o_end = old_pair_begin_[i + 1];
-    for (std::int32_t q = begin[i]; q < begin[i + 1] && o < o_end; ++q) {
-      while (o < o_end && old_second_[o] < second[q]) ++o;
-      if (o < o_end && old_second_[o] == second[q]) {
-        pair_xi_[q] = old_xi_[o];
-        pair_touching_[q] = old_touching_[o];
-      }
-    }
-  }
-}
-
-void World::apply_pending_history() {
-  const std::int32_t* begin = neighbors_.pair_begin().data();
-  const std::vector<std::int32_t>& second = neighbors_.second();
-  const std::size_t nw = walls_.size();
-  for (const ContactHistoryEntry& e : pending_history_) {
-    if (e.i < 0 || static_cast<std::size_t>(e.i) >= particles_.size()) {
-      throw ConfigError("contact history: particle " + std::to_string(e.i) + " does not exist");
-    }
-    if (e.j < 0) {
-      const int k = wall_of_partner(e.j);
-      if (static_cast<std::size_t>(k) >= nw) {
-        throw ConfigError("contact history: wall " + std::to_string(k) + " does not exist");
-      }
-      wall_xi_[static_cast<std::size_t>(e.i) * nw + k] = e.xi;
-      wall_touching_[static_cast<std::size_t>(e.i) * nw + k] = 1;
-      continue;
-    }
-    const auto first = second.begin() + begin[e.i];
-    const auto last = second.begin() + begin[e.i + 1];
-    const auto it = std::lower_bound(first, last, e.j);
-    if (it == last || *it != e.j) {
-      throw ConfigError("contact history: particles " + std::to_string(e.i) + " and " +
-                        std::to_string(e.j) + " are not neighbours in the restored state");
-    }
-    const std::size_t q = static_cast<std::size_t>(it - second.begin());
-    pair_xi_[q] = e.xi;
-    pair_touching_[q] = 1;
-  }
-  pending_history_.clear();
 }
 
 }  // namespace gsx::dem

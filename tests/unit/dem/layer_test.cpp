@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gsx/dem/rigid_body.hpp"
 #include "gsx/dem/world.hpp"
 
 namespace gsx::dem {
@@ -81,6 +82,33 @@ TEST(LayerPack, ConstantForceLoadIsTheGivenForce) {
   c.max_duration = 30e-9;
   layer.consolidate(LayerLoad{LoadingProtocol::kConstantForce, 0, 0.25}, c);
   EXPECT_DOUBLE_EQ(layer.load_force(), 0.25);
+}
+
+// The top plate's controller: held in x and descending until the gouge carries the load, then
+// free in y under exactly the load; in the shear, pulled by the drive spring k (x_driver - x).
+TEST(LayerPack, TopPlateDescendsThenCarriesTheLoadThenFollowsTheDrive) {
+  ShearedLayer layer = ShearedLayer::pack(tiny(), 1);
+  ConsolidationParams c;
+  c.compression_speed = 5.0;
+  c.max_duration = 0.2e-3;
+  layer.consolidate(LayerLoad{LoadingProtocol::kConstantPressure, 500e3, 0}, c);
+  const RigidBody& top = layer.world().bodies()[1];
+  ASSERT_EQ(top.motion[1], AxisMotion::kFree) << "the gouge never carried the load";
+  EXPECT_EQ(top.external_force.y(), -layer.load_force());
+  EXPECT_EQ(top.motion[0], AxisMotion::kPrescribed);
+  EXPECT_EQ(top.velocity.x(), 0.0);
+
+  ShearParams shear;
+  shear.velocity = 0.01;
+  shear.drive_stiffness = 2000;
+  layer.start_shear(shear);
+  layer.advance(50);
+  EXPECT_EQ(top.motion[0], AxisMotion::kFree);
+  EXPECT_EQ(top.external_force.y(), -layer.load_force());
+  const LayerSample now = layer.sample();
+  EXPECT_GT(now.drive_displacement, 0.0);
+  EXPECT_NEAR(top.external_force.x(), 2000 * (now.drive_displacement - now.shear_displacement),
+              1e-9 * 2000 * now.drive_displacement);
 }
 
 TEST(LayerPack, SameSeedSamePacking) {

@@ -27,11 +27,12 @@ Particles random_particles(std::size_t n, const Box& box, std::uint32_t seed) {
 
 std::vector<std::pair<int, int>> brute_force(const Particles& p, const Box& box, double skin) {
   std::vector<std::pair<int, int>> out;
+  const PeriodicImage minimum_image(box);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t j = i + 1; j < p.size(); ++j) {
       if (p.body[i] >= 0 && p.body[i] == p.body[j]) continue;
       const double cut = p.radius[i] + p.radius[j] + skin;
-      if (box.minimum_image(p.position[j] - p.position[i]).norm() < cut) {
+      if (minimum_image(p.position[j] - p.position[i]).norm() < cut) {
         out.emplace_back(static_cast<int>(i), static_cast<int>(j));
       }
     }
@@ -87,9 +88,10 @@ TEST(NeighborList, ParticlesOutsideAClosedBoxAreStillFound) {
 
 bool needs_rebuild(const NeighborList& list, const Particles& p, const Box& box) {
   double largest = 0;
+  const PeriodicImage minimum_image(box);
   if (list.builds() > 0) {
     for (std::size_t i = 0; i < p.size(); ++i) {
-      largest = std::max(largest, list.squared_displacement(i, p.position[i], box));
+      largest = std::max(largest, list.squared_displacement(i, p.position[i], minimum_image));
     }
   }
   return list.needs_rebuild(largest, p.size());

@@ -1,5 +1,6 @@
-// PeriodicImage (the pair loops' branch-free minimum image) against Box::minimum_image: the same
-// bits for every separation not within rounding of half a period, on periodic and other axes.
+// PeriodicImage (the branch-free minimum image) against the textbook one (shift by a period when
+// |d| > L / 2): the same bits for every separation not within rounding of half a period, on
+// periodic and other axes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,20 @@
 namespace gsx::dem {
 namespace {
 
-TEST(PeriodicImage, SameBitsAsMinimumImageAwayFromHalfAPeriod) {
+Vec3 textbook_minimum_image(const Box& box, Vec3 d) {
+  for (int a = 0; a < 3; ++a) {
+    if (!box.periodic[a]) continue;
+    const double l = box.hi[a] - box.lo[a];
+    if (d[a] > 0.5 * l) {
+      d[a] -= l;
+    } else if (d[a] < -0.5 * l) {
+      d[a] += l;
+    }
+  }
+  return d;
+}
+
+TEST(PeriodicImage, SameBitsAsTheTextbookMinimumImageAwayFromHalfAPeriod) {
   Box box;
   box.lo = Vec3(-1.3e-3, 0.0, -2e-4);
   box.hi = Vec3(2.1e-3, 1.7e-3, 4e-4);
@@ -27,7 +41,7 @@ TEST(PeriodicImage, SameBitsAsMinimumImageAwayFromHalfAPeriod) {
     for (int a = 0; a < 3; ++a)
       near_half = near_half || std::abs(std::abs(d[a]) - 0.5 * length[a]) < 1e-12 * length[a];
     if (near_half) continue;
-    const Vec3 expected = box.minimum_image(d);
+    const Vec3 expected = textbook_minimum_image(box, d);
     const Vec3 got = image(d);
     for (int a = 0; a < 3; ++a) {
       ASSERT_EQ(std::signbit(got[a]), std::signbit(expected[a])) << k << " axis " << a;

@@ -27,25 +27,13 @@ struct Box {
       image[a] += static_cast<std::int32_t>(k);
     }
   }
-  // The minimum-image of a separation d (|d_a| < L_a on periodic axes).
-  Vec3 minimum_image(Vec3 d) const {
-    for (int a = 0; a < 3; ++a) {
-      if (!periodic[a]) continue;
-      const double l = hi[a] - lo[a];
-      if (d[a] > 0.5 * l) {
-        d[a] -= l;
-      } else if (d[a] < -0.5 * l) {
-        d[a] += l;
-      }
-    }
-    return d;
-  }
 };
 
-// Box::minimum_image without branches, for the hot pair loops: d - L round(d / L) on periodic
-// axes, d - 0 on the others. It gives the same bits as Box::minimum_image except for separations
-// within rounding of half a period, which no pair of a neighbour list has (its box is wider than
-// two cut-offs along a periodic axis).
+// The minimum image of a separation d in a box: d - L round(d / L) on periodic axes (the image
+// nearest to zero, |d_a| <= L_a / 2), d itself on the others. Without branches, for the hot pair
+// loops; construct it once per loop (it keeps 1 / L). Separations within rounding of half a period
+// may go either way, which no pair of a neighbour list meets (its box is wider than two cut-offs
+// along a periodic axis).
 class PeriodicImage {
  public:
   explicit PeriodicImage(const Box& box) {

@@ -50,6 +50,17 @@ struct LayerLoad {
   double normal_force = 0;       // N, for constant_force
 };
 
+// The normal load on a top plate of length_x * depth_z [N]: the one place stress and area meet.
+inline double applied_load(const LayerLoad& load, double length_x, double depth_z) {
+  return load.protocol == LoadingProtocol::kConstantPressure
+             ? load.normal_stress * (length_x * depth_z)
+             : load.normal_force;
+}
+// The stress that load applies [Pa] (sigma of mu = tau / sigma, and of the inertial number).
+inline double applied_stress(const LayerLoad& load, double length_x, double depth_z) {
+  return applied_load(load, length_x, depth_z) / (length_x * depth_z);
+}
+
 // Consolidation: the top plate first descends at compression_speed (x held, y prescribed) until
 // the gouge pushes it with the full load; then it is free in y under the load until the
 // equilibrium criterion holds at `consecutive_checks` checks in a row, `check_interval` apart:

@@ -17,8 +17,8 @@ class NeighborList {
   void build(const Particles& particles, const Box& box, double skin, int threads);
   // The squared distance particle i moved since the last build if it is now at x (minimum
   // image: a wrap is not a move). For the integrator's loop, which knows the positions first.
-  double squared_displacement(std::size_t i, const Vec3& x, const Box& box) const {
-    return box.minimum_image(x - position_at_build_[i]).squaredNorm();
+  double squared_displacement(std::size_t i, const Vec3& x, const PeriodicImage& image) const {
+    return image(x - position_at_build_[i]).squaredNorm();
   }
   // True when the largest squared displacement of the n particles since the last build exceeds
   // (skin / 2)^2, or the list was never built for n particles.

@@ -25,6 +25,7 @@
 
 #include "gsx/dem/box.hpp"
 #include "gsx/dem/contact_history.hpp"
+#include "gsx/dem/contact_history_store.hpp"
 #include "gsx/dem/equivalent_properties.hpp"
 #include "gsx/dem/force_split.hpp"
 #include "gsx/dem/material.hpp"
@@ -115,7 +116,6 @@ class World {
   void validate() const;
   void build_pair_params();
   void rebuild_neighbors();  // a new list; the history is handed over by (i, j)
-  void apply_pending_history();
   void compute_forces(bool update_history);
   // Steps 1-4; returns the largest squared move since the list build (0 if none).
   double kick_drift_place();
@@ -136,11 +136,9 @@ class World {
   std::vector<HertzHistoryParams> pair_params_;  // materials x materials
   std::vector<HertzHistoryParams> wall_params_;  // walls x materials (friction 0 if frictionless)
   NeighborList neighbors_;
-  // Per pair of the neighbour list:
-  std::vector<Vec3> pair_xi_;
-  std::vector<std::uint8_t> pair_touching_;
-  // The force on i and the torques on i and j of each touching pair (i, j); set only while it
-  // touches.
+  ContactHistoryStore history_;  // per pair of neighbors_ and per particle x wall
+  // Per pair of the neighbour list: the force on i and the torques on i and j of each touching pair
+  // (i, j); set only while it touches.
   std::vector<Vec3> pair_force_;
   std::vector<Vec3> pair_torque_i_;
   std::vector<Vec3> pair_torque_j_;
@@ -150,19 +148,12 @@ class World {
   std::vector<std::int32_t> touching_pairs_;
   ForceSplit force_split_;              // compute_forces' blocks of particles per thread
   std::vector<long long> eval_listed_;  // per evaluation block: end of its touching pairs
-  // The previous list's history, kept across a rebuild to hand it over by (i, j).
-  std::vector<std::int32_t> old_second_, old_pair_begin_;
-  std::vector<Vec3> old_xi_;
-  std::vector<std::uint8_t> old_touching_;
   // Per particle x wall:
-  std::vector<Vec3> wall_xi_;
-  std::vector<std::uint8_t> wall_touching_;
   std::vector<ContactScalars> wall_scalars_;
   std::vector<Vec3> wall_force_;   // on the particle
   std::vector<Vec3> wall_torque_;  // on the particle
   // Per particle: contact force from free grains (members only).
   std::vector<Vec3> force_from_free_;
-  std::vector<ContactHistoryEntry> pending_history_;
   std::uint64_t step_ = 0;
   double time_ = 0;
   int threads_ = 1;
