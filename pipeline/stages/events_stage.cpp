@@ -55,8 +55,14 @@ void run_events_stage(StageContext& context) {
   SlipStatisticsOptions options;
   options.min_mu_drop = analysis.at("min_mu_drop").get<double>();
   options.spike_sigmas = analysis.at("spike_sigmas").get<double>();
-  options.window = std::max(analysis.at("peak_window").get<double>(),
-                            context.params().at("outputs").at("snapshot_interval").get<double>());
+  options.baseline = analysis.at("spike_baseline").get<double>();
+  // At least the cadence of the snapshots a slip has: those taken through it when there are
+  // (outputs.slip_snapshot_interval), else the regular ones, so that its peak is always found.
+  const nlohmann::json& outputs = context.params().at("outputs");
+  const double slip_cadence = outputs.at("slip_snapshot_interval").get<double>();
+  options.window =
+      std::max(analysis.at("peak_window").get<double>(),
+               slip_cadence > 0 ? slip_cadence : outputs.at("snapshot_interval").get<double>());
   const RunSlipStatistics stats = slip_statistics(read_signals(context.inputs()), options);
 
   std::string rows =

@@ -24,6 +24,7 @@ RunSlipStatistics slip_statistics(const RunSignals& s, const SlipStatisticsOptio
     response = network::event_response(events, s.snapshot_t, s.b_mean,
                                        {.direction = network::Direction::kUp,
                                         .window = options.window,
+                                        .baseline = options.baseline,
                                         .spike_sigmas = options.spike_sigmas});
   }
   double drops = 0;
@@ -43,7 +44,7 @@ RunSlipStatistics slip_statistics(const RunSignals& s, const SlipStatisticsOptio
         row.b_peak_delay = tq - e.t_start;
       }
     }
-    // The spike test needs a stick phase before the event (event_response gives NaN without).
+    // The spike test needs stick snapshots before the event (event_response gives NaN without).
     if (!response.events.empty() && std::isfinite(response.events[k].background)) {
       const network::EventResponse& r = response.events[k];
       if (std::isfinite(r.noise) && r.noise > 0) {

@@ -22,6 +22,9 @@ struct SlipStatisticsOptions {
   // b-bar's peak is sought in [t_start - window, t_end + window] (paper: b-bar peaks within a
   // slip; a snapshot cadence coarser than a slip needs the window to find it at all).
   double window = 0.0;
+  // The spike test's background: b-bar's stick snapshots of this long before the slip
+  // (network::ResponseOptions::baseline).
+  double baseline = 2e-3;
   double spike_sigmas = 3.0;
   int correlation_max_lag = 3;  // in snapshots
 };
@@ -39,7 +42,7 @@ struct SlipEventStatistics {
 
 struct RunSlipStatistics {
   std::vector<SlipEventStatistics> events;
-  double spike_fraction = 0;  // events with a b-bar spike / all events (0 without events)
+  double spike_fraction = 0;  // events with a b-bar spike / events tested (0 if none)
   std::optional<double> mean_mu_drop;
   std::optional<double> b_slip_rate_r;    // largest Pearson r of b-bar with -dmu/dt over lags
   std::optional<double> b_slip_rate_lag;  // its lag, s (positive: b-bar lags the slip rate)

@@ -44,17 +44,21 @@ RunResponse event_response(std::span<const SlipEvent> events, std::span<const do
     EventResponse response{kNaN, kNaN, kNaN, kNaN, kNaN, false, kNaN};
     const auto [wb, we] =
         samples_within(tx, event.t_start - options.window, event.t_end + options.window);
-    const double stick_from =
-        k == 0 ? -std::numeric_limits<double>::infinity() : events[k - 1].t_end + options.window;
-    const auto [sb, se] = samples_within(tx, stick_from, event.t_start - options.window);
-    if (wb < we && sb < se) {
+    const double stick_to = event.t_start - options.window;
+    const auto [sb, se] = samples_within(tx, stick_to - options.baseline, stick_to);
+    std::vector<double> stick;
+    for (std::size_t i = sb, e = 0; i < se; ++i) {
+      // Leave out the samples inside a slip (events are in time order).
+      while (e < events.size() && events[e].t_end < tx[i]) ++e;
+      if (e < events.size() && events[e].t_start <= tx[i]) continue;
+      stick.push_back(x[i]);
+    }
+    if (wb < we && stick.size() >= kMinStickSamples) {
       std::size_t best = wb;
       for (std::size_t i = wb; i < we; ++i)
         if (sign * x[i] > sign * x[best]) best = i;
       response.peak = x[best];
       response.t_peak = tx[best];
-      std::vector<double> stick(x.begin() + static_cast<std::ptrdiff_t>(sb),
-                                x.begin() + static_cast<std::ptrdiff_t>(se));
       response.background = median(stick);
       for (double& value : stick) value = std::abs(value - response.background);
       response.noise = 1.4826 * median(stick);
@@ -63,12 +67,13 @@ RunResponse event_response(std::span<const SlipEvent> events, std::span<const do
       response.spike = departure > options.spike_sigmas * response.noise && departure > 0.0 &&
                        departure > options.min_relative_change * std::abs(response.background);
       response.recovery = x[we - 1] - response.peak;
+      ++run.tested;
     }
     spikes += response.spike ? 1 : 0;
     run.events.push_back(response);
   }
   run.spike_fraction =
-      events.empty() ? 0.0 : static_cast<double>(spikes) / static_cast<double>(events.size());
+      run.tested == 0 ? 0.0 : static_cast<double>(spikes) / static_cast<double>(run.tested);
   return run;
 }
 

@@ -31,6 +31,26 @@ TEST(EventResponse, BMeanSpikesAndZMeanDropsAtEverySlip) {
   }
 }
 
+// Slips every few samples, as in a layer that slips every few hundred microseconds: no stick
+// phase holds a background of its own, the baseline reaches back over several, leaving the
+// slips out.
+TEST(EventResponse, ShortStickPhasesAreTestedAgainstABaselineOverSeveral) {
+  // Slips (4 samples, b-bar doubled) longer than the stick phases (3 samples): a background with
+  // the slips in it would be the slips' b-bar.
+  const auto s = testing::stick_slip(12, 3, 4, 0.04, {0.04, 0.06}, 1e-4, 8);
+  const auto events = detect_slip_events(s.t, s.mu);
+  ASSERT_EQ(events.size(), 12u);
+  const ResponseOptions short_baseline{.window = 1e-3, .baseline = 1e-3};
+  EXPECT_EQ(event_response(events, s.t, s.b_mean, short_baseline).tested, 0u);  // 2 samples
+  const RunResponse b = event_response(events, s.t, s.b_mean, {.window = 1e-3, .baseline = 20e-3});
+  EXPECT_EQ(b.tested, 11u);  // all but the first, with 2 stick samples before it
+  EXPECT_DOUBLE_EQ(b.spike_fraction, 1.0);
+  for (std::size_t k = 1; k < b.events.size(); ++k) {
+    EXPECT_TRUE(b.events[k].spike) << k;
+    EXPECT_NEAR(b.events[k].background, 3e-3, 1e-4) << k;  // the slips' 6e-3 left out
+  }
+}
+
 TEST(EventResponse, FlatSignalHasNoSpikes) {
   const auto s = testing::stick_slip(4, 50, 3, 0.04, {0.05}, 0.0, 6);
   const auto events = detect_slip_events(s.t, s.mu);

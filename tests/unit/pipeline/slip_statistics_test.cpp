@@ -38,7 +38,8 @@ TEST(SlipStatistics, FindsEveryEventWithItsDropsAndBbarSpike) {
   const auto s = network::testing::stick_slip(6, 40, 3, 0.05, {0.03, 0.06}, 1e-4, 7);
   const RunSignals run = synthetic_run(s);
   SlipStatisticsOptions options;
-  options.window = 3e-3;  // one snapshot interval
+  options.window = 3e-3;     // one snapshot interval
+  options.baseline = 30e-3;  // ten snapshots of the 40-ms stick phase before
   const RunSlipStatistics stats = slip_statistics(run, options);
   ASSERT_EQ(stats.events.size(), 6u);
   for (std::size_t k = 0; k < 6; ++k) {

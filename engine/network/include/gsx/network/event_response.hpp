@@ -1,6 +1,7 @@
 #pragma once
 // How a network signal x(t) (b_mean, z_mean, the thickness h, ...) responds to slip events.
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -15,12 +16,19 @@ struct ResponseOptions {
   Direction direction = Direction::kUp;
   // The peak is sought in [t_start - window, t_end + window].
   double window = 0.0;
-  // A peak is a spike when it departs from the stick-phase background, in the expected
-  // direction, by more than spike_sigmas robust standard deviations (1.4826 MAD) of the stick
-  // phase before the event and by more than min_relative_change of the background.
+  // The background: the stick samples of the `baseline` before the event's t_start - window,
+  // those outside every event's [t_start, t_end] (at least kMinStickSamples of them). A layer
+  // that slips every few hundred microseconds has stick phases too short to hold a background
+  // of their own; the baseline reaches back over several.
+  double baseline = std::numeric_limits<double>::infinity();
+  // A peak is a spike when it departs from the background, in the expected direction, by more
+  // than spike_sigmas robust standard deviations (1.4826 MAD) of the stick samples and by more
+  // than min_relative_change of the background.
   double spike_sigmas = 3.0;
   double min_relative_change = 0.0;
 };
+
+inline constexpr std::size_t kMinStickSamples = 3;
 
 struct EventResponse {
   double peak = 0.0;  // extreme of x in the window, in the expected direction
@@ -35,13 +43,13 @@ struct EventResponse {
 
 struct RunResponse {
   std::vector<EventResponse> events{};  // one per slip event (same order)
-  double spike_fraction = 0.0;          // events with spike == true / events
+  std::size_t tested = 0;               // events with a peak and a background
+  double spike_fraction = 0.0;          // events with spike == true / tested (0 if none)
 };
 
 // x sampled at times tx (strictly increasing, same length as x; std::invalid_argument
-// otherwise). The stick phase of event k runs from t_end + window of event k-1 (or the first
-// sample) to t_start - window of event k. An event without samples in its window or its stick
-// phase gets spike = false and NaN values.
+// otherwise). An event without samples in its window, or with fewer than kMinStickSamples stick
+// samples in its baseline, is not tested: spike = false and NaN values.
 RunResponse event_response(std::span<const SlipEvent> events, std::span<const double> tx,
                            std::span<const double> x, const ResponseOptions& options);
 
