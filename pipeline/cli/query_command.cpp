@@ -5,24 +5,24 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <stdexcept>
 
 #include "cli/commands.hpp"
 #include "cli/query_output.hpp"
 #include "exec/workdir.hpp"
 #include "store/results_store.hpp"
+#include "util/atomic_file.hpp"
 
 namespace gsx::cli {
 namespace {
 
 std::string read_sql_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("--file {}: cannot be read", path), kBadInput);
-  std::ostringstream sql;
-  sql << in.rdbuf();
-  return sql.str();
+  try {
+    return util::read_text_file(path);
+  } catch (const std::runtime_error&) {
+    throw UserError(fmt::format("--file {}: cannot be read", path), kBadInput);
+  }
 }
 
 // Binds each NAME=VALUE to :NAME as text (SQLite compares it with a numeric column as a number).
