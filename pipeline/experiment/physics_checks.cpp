@@ -74,11 +74,17 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
                fmt::format("must be at least the timestep {:g} s{}", dt, in_run));
   }
   const double slip_interval = c["outputs"]["slip_snapshot_interval"].get<double>();
-  if (slip_interval > 0 && slip_interval < sample_interval) {
+  if (slip_interval > 0 && slip_interval < dt) {
     errors.add(where(run, "outputs.slip_snapshot_interval"),
-               fmt::format("must be 0 or at least the sample interval {:g} s (slips are followed "
-                           "sample by sample){}",
-                           sample_interval, in_run));
+               fmt::format("must be 0 or at least the timestep {:g} s{}", dt, in_run));
+  }
+  const double trigger_drop = c["outputs"]["slip_trigger_drop"].get<double>();
+  const double min_mu_drop = c["analysis"]["min_mu_drop"].get<double>();
+  if (slip_interval > 0 && trigger_drop > min_mu_drop) {
+    errors.add(where(run, "outputs.slip_trigger_drop"),
+               fmt::format("must be at most analysis.min_mu_drop {:g}: the slips between the two "
+                           "would have no snapshots{}",
+                           min_mu_drop, in_run));
   }
   if (snapshot_interval < sample_interval) {
     errors.add(

@@ -63,7 +63,8 @@ dem::ShearParams shear(const json& c) {
 
 SlipSampling slip_sampling(const json& c) {
   const json& o = c.at("outputs");
-  return {o.at("slip_snapshot_interval").get<double>(), o.at("slip_trigger_drop").get<double>()};
+  return {o.at("slip_snapshot_interval").get<double>(), o.at("slip_trigger_drop").get<double>(),
+          o.at("slip_snapshots").get<std::size_t>()};
 }
 
 LayerConfig layer_config(const json& c) {

@@ -90,7 +90,7 @@ LayerSimulationSummary simulate_layer(const LayerScene& scene, const fs::path& d
     layer.start_shear(c.shear);
     const std::uint64_t steps = layer.steps_for(c.displacement / c.shear.velocity);
     const double origin = layer.sample().time;
-    return ShearStart{std::move(layer), steps, 0, origin};
+    return ShearStart{std::move(layer), steps, 0, origin, {}};
   };
   ShearRunControl control;
   control.threads = options.threads;

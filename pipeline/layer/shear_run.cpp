@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <gsx/dem/world.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "layer/slip_recorder.hpp"
 #include "layer/snapshot_file.hpp"
 #include "layer/time_series.hpp"
 #include "util/atomic_file.hpp"
@@ -28,25 +30,42 @@ bool is_resume_checkpoint(const fs::path& file) {
 
 // What a resume point records beside its checkpoint.
 struct Progress {
-  std::uint64_t steps_done = 0;
   std::uint64_t steps = 0;
+  std::uint64_t steps_done = 0;
   std::size_t first_snapshot = 0;
   std::size_t snapshots = 0;
   double time_origin = 0;
-  std::uint64_t last_snapshot_step = 0;  // a regular and a slip snapshot may fall on one step
-  SlipTrigger::State trigger;
+  json slip_recorder;  // its detector, stride and queue (resume.json's "slip_recorder")
 };
 
-json trigger_to_json(const SlipTrigger::State& t) {
-  return {{"started", t.started},
-          {"in_slip", t.in_slip},
-          {"extreme", t.extreme},
-          {"samples_in_slip", t.samples_in_slip}};
+// The slip recorder's queue beside a checkpoint: the snapshots' texts one after the other in
+// `<checkpoint>.queue`, their steps and lengths in resume.json.
+json save_queue(const std::deque<QueuedSnapshot>& queue, const fs::path& file) {
+  std::string texts;
+  json index = json::array();
+  for (const QueuedSnapshot& q : queue) {
+    const std::string text = q.text();
+    index.push_back({{"step", q.step}, {"regular", q.regular}, {"bytes", text.size()}});
+    texts += text;
+  }
+  util::write_file_atomically(file, texts);
+  return index;
 }
 
-SlipTrigger::State trigger_from_json(const json& j) {
-  return {j.at("started").get<bool>(), j.at("in_slip").get<bool>(), j.at("extreme").get<double>(),
-          j.at("samples_in_slip").get<std::uint64_t>()};
+std::deque<QueuedSnapshot> load_queue(const json& index, const fs::path& file) {
+  const std::string texts = util::read_text_file(file);
+  std::deque<QueuedSnapshot> queue;
+  std::size_t offset = 0;
+  for (const json& q : index) {
+    const auto bytes = q.at("bytes").get<std::size_t>();
+    if (offset + bytes > texts.size()) {
+      throw std::runtime_error(file.string() + ": shorter than its resume point says");
+    }
+    queue.push_back({q.at("step").get<std::uint64_t>(), q.at("regular").get<bool>(),
+                     texts.substr(offset, bytes)});
+    offset += bytes;
+  }
+  return queue;
 }
 
 std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& control,
@@ -62,11 +81,11 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
   progress.first_snapshot = r["first_snapshot"].get<std::size_t>();
   progress.snapshots = r["snapshots"].get<std::size_t>();
   progress.time_origin = r["time_origin"].get<double>();
-  progress.last_snapshot_step = r["last_snapshot_step"].get<std::uint64_t>();
-  progress.trigger = trigger_from_json(r["slip_trigger"]);
+  progress.slip_recorder = r["slip_recorder"];
   ShearStart state{
       dem::ShearedLayer::load(dir / r["checkpoint"].get<std::string>(), control.threads),
-      progress.steps, progress.first_snapshot, progress.time_origin};
+      progress.steps, progress.first_snapshot, progress.time_origin,
+      slip_detector_from_json(progress.slip_recorder["detector"])};
   fs::resize_file(dir / "time_series.tsv", r["rows_bytes"].get<std::uintmax_t>());
   const std::string first_stale = snapshot_name(progress.first_snapshot + progress.snapshots);
   for (const auto& entry : fs::directory_iterator(dir / "snapshots")) {
@@ -76,37 +95,6 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
 }
 
 }  // namespace
-
-bool SlipTrigger::update(double mu) {
-  if (!started_) {
-    started_ = true;
-    extreme_ = mu;
-    return false;
-  }
-  if (!in_slip_) {
-    extreme_ = std::max(extreme_, mu);
-    if (mu >= extreme_ - drop_) return false;
-    in_slip_ = true;
-    extreme_ = mu;
-    samples_in_slip_ = 0;
-    return true;
-  }
-  extreme_ = std::min(extreme_, mu);
-  ++samples_in_slip_;
-  if (mu > extreme_ + drop_) {
-    in_slip_ = false;
-    extreme_ = mu;
-    return false;
-  }
-  return samples_in_slip_ % every_ == 0;
-}
-
-void SlipTrigger::restore(const State& s) {
-  started_ = s.started;
-  in_slip_ = s.in_slip;
-  extreme_ = s.extreme;
-  samples_in_slip_ = s.samples_in_slip;
-}
 
 ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>& start,
                          const ShearRunControl& control, const SlipSampling& sampling) {
@@ -131,29 +119,43 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   dem::ShearedLayer& layer = state->layer;
 
   TimeSeriesWriter rows(rows_path);
-  auto write_snapshot = [&](const dem::LayerSnapshot& s) {
-    if (progress.snapshots > 0 && s.step == progress.last_snapshot_step) return;
+  std::uint64_t last_written_step = 0;
+  auto write_snapshot = [&](std::uint64_t step, const std::string& text) {
+    if (progress.snapshots > 0 && step <= last_written_step) {
+      throw std::logic_error(
+          fmt::format("snapshot of step {} after one of step {}", step, last_written_step));
+    }
     util::write_file_atomically(
-        snapshots_dir / snapshot_name(progress.first_snapshot + progress.snapshots),
-        format_snapshot(s));
+        snapshots_dir / snapshot_name(progress.first_snapshot + progress.snapshots), text);
     ++progress.snapshots;
-    progress.last_snapshot_step = s.step;
+    last_written_step = step;
   };
-  const double sample_interval = layer.shear_params().sample_interval;
-  const bool slip_snapshots = sampling.interval > 0 && sample_interval > 0;
-  SlipTrigger trigger(
-      sampling.trigger_drop,
-      slip_snapshots
-          ? std::max<std::uint64_t>(
-                1, static_cast<std::uint64_t>(std::llround(sampling.interval / sample_interval)))
-          : 1);
-  trigger.restore(progress.trigger);
+  const dem::ShearParams& shear = layer.shear_params();
+  SlipRecorderParams recording;
+  if (sampling.interval > 0 && shear.sample_interval > 0) {
+    recording.state_every = std::max<std::uint64_t>(1, layer.steps_for(sampling.interval));
+    recording.margin = layer.steps_for(shear.sample_interval);
+  }
+  recording.drop = sampling.trigger_drop;
+  recording.per_slip = sampling.per_slip;
+  const std::uint64_t origin = layer.shear_start_step();
+  SlipRecorder recorder(recording, origin, write_snapshot);
+  if (resumed) {
+    const json& saved = progress.slip_recorder;
+    const json& strides = saved["strides"];
+    recorder.restore(state->slip_detector,
+                     {strides["slip"].get<std::uint64_t>(), strides["tail"].get<std::uint64_t>()},
+                     load_queue(saved["queue"], dir / saved["queue_file"].get<std::string>()));
+  } else {
+    recorder.restore(state->slip_detector, {}, {});
+  }
+
   dem::LayerCallbacks callbacks;
   callbacks.on_sample = [&](const dem::LayerSample& s) {
     rows.write(s, progress.time_origin);
-    if (slip_snapshots && trigger.update(s.mu)) write_snapshot(layer.snapshot());
+    recorder.on_sample(s.step, s.mu);
   };
-  callbacks.on_snapshot = write_snapshot;
+  callbacks.on_snapshot = [&](const dem::LayerSnapshot& s) { recorder.on_regular_snapshot(s); };
   callbacks.on_regime_change = [](const dem::RegimeChange& change) {
     if (change.quasi_static) {
       spdlog::info("back in the quasi-static regime at t = {} s (I = {:.2e})", change.time,
@@ -163,24 +165,44 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
                    change.time, change.inertial_number, dem::kQuasiStaticLimit);
     }
   };
+  // Advances `steps`, offering the recorder a state at every multiple of state_every.
+  auto advance = [&](std::uint64_t steps) {
+    const std::uint64_t every = recording.state_every;
+    while (steps > 0) {
+      const std::uint64_t since = layer.world().step_count() - origin;
+      const std::uint64_t n = every > 0 ? std::min(steps, every - since % every) : steps;
+      layer.advance(n, callbacks);
+      steps -= n;
+      if (every > 0 && (layer.world().step_count() - origin) % every == 0) {
+        recorder.on_state(layer.snapshot());
+      }
+    }
+  };
 
   auto save_resume_point = [&] {
     rows.sync();
     const std::string name = fmt::format("resume_{}.ckpt", progress.steps_done);
+    const std::string queue_name = name + ".queue";
     layer.save(dir / name);
+    const json queue = save_queue(recorder.queue(), dir / queue_name);
     util::fsync_directory(dir);
-    const json r{{"steps_done", progress.steps_done},
-                 {"steps", progress.steps},
-                 {"first_snapshot", progress.first_snapshot},
-                 {"snapshots", progress.snapshots},
-                 {"time_origin", progress.time_origin},
-                 {"last_snapshot_step", progress.last_snapshot_step},
-                 {"slip_trigger", trigger_to_json(trigger.state())},
-                 {"rows_bytes", rows.bytes()},
-                 {"checkpoint", name}};
+    const json r{
+        {"steps_done", progress.steps_done},
+        {"steps", progress.steps},
+        {"first_snapshot", progress.first_snapshot},
+        {"snapshots", progress.snapshots},
+        {"time_origin", progress.time_origin},
+        {"slip_recorder",
+         {{"detector", to_json(recorder.detector())},
+          {"strides", {{"slip", recorder.strides().slip}, {"tail", recorder.strides().tail}}},
+          {"queue", queue},
+          {"queue_file", queue_name}}},
+        {"rows_bytes", rows.bytes()},
+        {"checkpoint", name}};
     util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");
     for (const auto& entry : fs::directory_iterator(dir)) {
-      if (is_resume_checkpoint(entry.path()) && entry.path().filename() != name) {
+      const std::string file = entry.path().filename().string();
+      if (is_resume_checkpoint(entry.path()) && file != name && file != queue_name) {
         fs::remove(entry.path());
       }
     }
@@ -191,7 +213,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   std::uint64_t last_checkpoint_step = progress.steps_done;
   while (progress.steps_done < progress.steps) {
     const std::uint64_t steps = std::min(kStepsPerChunk, progress.steps - progress.steps_done);
-    layer.advance(steps, callbacks);
+    advance(steps);
     progress.steps_done += steps;
     if (control.progress) {
       control.progress(static_cast<double>(progress.steps_done) /
@@ -211,6 +233,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
       last_checkpoint_step = progress.steps_done;
     }
   }
+  recorder.flush();
   rows.sync();
   const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
   const double max_inertial_number = layer.max_inertial_number();
@@ -221,6 +244,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
           progress.first_snapshot,
           progress.snapshots,
           progress.time_origin,
+          recorder.detector(),
           max_inertial_number,
           seconds};
 }

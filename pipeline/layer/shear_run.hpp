@@ -5,7 +5,8 @@
 //   time_series.tsv             the shear's rows (layer/time_series.hpp), appended as it runs
 //   snapshots/snapshot_<k>.tsv  (layer/snapshot_file.hpp), k counted from the first snapshot
 //   resume.json, resume_<n>.ckpt  the newest resume point: the layer's checkpoint after n steps
-//                               with the time-series bytes and snapshots that belong to it
+//   resume_<n>.ckpt.queue       with the time-series bytes and snapshots that belong to it, and
+//                               the slip recorder's queued snapshots
 // A run resumed from its resume point ends with the same files, bit for bit, as one never
 // stopped, at any thread count (the engine's checkpoint-restart is bit-identical).
 #include <chrono>
@@ -17,15 +18,17 @@
 #include <string>
 
 #include "layer/layer_config.hpp"
+#include "layer/slip_recorder.hpp"
 
 namespace gsx::layer {
 
 // Where a fresh run starts, asked of the caller when the directory holds no resume point.
 struct ShearStart {
-  dem::ShearedLayer layer;         // shearing (start_shear called)
-  std::uint64_t steps = 0;         // steps to run
-  std::size_t first_snapshot = 0;  // index of the run's first snapshot
-  double time_origin = 0;          // s of engine time where the time series' time starts
+  dem::ShearedLayer layer;          // shearing (start_shear called)
+  std::uint64_t steps = 0;          // steps to run
+  std::size_t first_snapshot = 0;   // index of the run's first snapshot
+  double time_origin = 0;           // s of engine time where the time series' time starts
+  SlipDetectorState slip_detector;  // where the previous segment's slip detection stopped
 };
 
 struct ShearRunControl {
@@ -45,8 +48,9 @@ struct ShearRunResult {
   std::size_t first_snapshot = 0;
   std::size_t snapshot_count = 0;
   double time_origin = 0;
-  double max_inertial_number = 0;  // over the whole shear so far (the layer's monitor)
-  double seconds = 0;              // wall time of this invocation's steps
+  SlipDetectorState slip_detector;  // at the end, for the next segment
+  double max_inertial_number = 0;   // over the whole shear so far (the layer's monitor)
+  double seconds = 0;               // wall time of this invocation's steps
 };
 
 // Thrown when a stop was requested, after the resume point was saved.
@@ -56,41 +60,11 @@ class ShearRunStopped : public std::runtime_error {
 };
 
 // Runs the shear in `directory` from its resume point if it has one, else from start(). With
-// sampling.interval > 0, snapshots are also taken through every slip (SlipTrigger), numbered with
-// the regular ones in time order.
+// sampling.interval > 0, snapshots are also taken through every slip (layer/slip_recorder.hpp),
+// numbered with the regular ones in time order.
 ShearRunResult run_shear(const std::filesystem::path& directory,
                          const std::function<ShearStart()>& start, const ShearRunControl& control,
                          const SlipSampling& sampling = {});
-
-// Decides, sample by sample from mu, when a slip runs and when to take a snapshot in it: a slip
-// starts when mu has fallen trigger_drop below its highest value since the last slip, and ends
-// when mu has risen trigger_drop above its lowest value since the start; inside, a snapshot at
-// its first sample and every `every` samples. A pure function of the mu samples it is fed, so the
-// snapshots are the same in a resumed run (its state is part of the resume point).
-class SlipTrigger {
- public:
-  SlipTrigger(double trigger_drop, std::uint64_t every) : drop_(trigger_drop), every_(every) {}
-  // Feeds one sample of mu; true when a snapshot is due at it.
-  bool update(double mu);
-  bool in_slip() const { return in_slip_; }
-
-  struct State {
-    bool started = false;
-    bool in_slip = false;
-    double extreme = 0;  // highest mu since the last slip, or lowest since this one started
-    std::uint64_t samples_in_slip = 0;
-  };
-  State state() const { return {started_, in_slip_, extreme_, samples_in_slip_}; }
-  void restore(const State& s);
-
- private:
-  double drop_;
-  std::uint64_t every_;
-  bool started_ = false;
-  bool in_slip_ = false;
-  double extreme_ = 0;
-  std::uint64_t samples_in_slip_ = 0;
-};
 
 // Removes the resume point of `directory` (its resume.json and checkpoint).
 void remove_resume_point(const std::filesystem::path& directory);

@@ -1,8 +1,8 @@
 // shear: one segment of the shear run (layer/shear_run.hpp, in the stage's work/ directory).
 // Segment 0 starts shearing the consolidated layer; segment k > 0 continues from segment k-1's
-// final state. The driver saves a resume point every minute and when asked to stop; a rerun
-// continues from it, and the engine's bit-identical restart makes the finished segment the same
-// as an uninterrupted one.
+// final state (its layer and where its slip detection stopped). The driver saves a resume point
+// every minute and when asked to stop; a rerun continues from it, and the engine's bit-identical
+// restart makes the finished segment the same as an uninterrupted one.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -30,6 +30,7 @@ void run_shear_stage(StageContext& context) {
         dem::ShearedLayer::load(input.directory / "layer.ckpt", context.threads());
     std::size_t first_snapshot = 0;
     double time_origin = 0;
+    layer::SlipDetectorState slip_detector;
     if (segment == 0) {
       layer.start_shear(layer::shear(p));
       time_origin = layer.sample().time;
@@ -38,11 +39,12 @@ void run_shear_stage(StageContext& context) {
       first_snapshot = previous["first_snapshot"].get<std::size_t>() +
                        previous["snapshot_count"].get<std::size_t>();
       time_origin = previous["shear_start_time"].get<double>();
+      slip_detector = layer::slip_detector_from_json(previous["slip_detector"]);
     }
     const double duration =
         p["shear"]["segment_displacement"].get<double>() / p["shear"]["velocity"].get<double>();
     const std::uint64_t steps = layer.steps_for(duration);
-    return layer::ShearStart{std::move(layer), steps, first_snapshot, time_origin};
+    return layer::ShearStart{std::move(layer), steps, first_snapshot, time_origin, slip_detector};
   };
   layer::ShearRunControl control;
   control.threads = context.threads();
@@ -73,6 +75,7 @@ void run_shear_stage(StageContext& context) {
                      {"snapshot_count", run->snapshot_count},
                      {"shear_start_time", run->time_origin},
                      {"steps", run->steps},
+                     {"slip_detector", layer::to_json(run->slip_detector)},
                      {"snapshots", names}};
   context.write_artifact("segment.json", summary.dump(2) + "\n");
   std::filesystem::remove_all(work);

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 
-#include "layer/shear_run.hpp"
 #include "layer/snapshot_file.hpp"
 #include "layer/time_series.hpp"
 #include "store/results_store.hpp"
@@ -124,47 +123,6 @@ TEST_F(LayerFiles, TheTimeSeriesColumnsAreTheTablesAndItsRowsIngest) {
       "VALUES ('k', 'shear', '{}', 'v', 1, 'done')");
   EXPECT_EQ(store::ingest_table_rows(store.database(), "time_series", "k", dir / "time_series.tsv"),
             1u);
-}
-
-// A sawtooth mu: rising 0.001 a sample for 20 samples, then falling 0.01 a sample for 4.
-std::vector<double> sawtooth(int cycles) {
-  std::vector<double> mu;
-  double m = 0.3;
-  for (int c = 0; c < cycles; ++c) {
-    for (int i = 0; i < 20; ++i) mu.push_back(m += 0.001);
-    for (int i = 0; i < 4; ++i) mu.push_back(m -= 0.01);
-  }
-  return mu;
-}
-
-TEST(SlipTrigger, SnapshotsOnlyInsideSlipsAtItsCadence) {
-  SlipTrigger trigger(0.0045, 2);
-  const std::vector<double> mu = sawtooth(3);
-  std::vector<std::size_t> due;
-  for (std::size_t k = 0; k < mu.size(); ++k) {
-    if (trigger.update(mu[k])) due.push_back(k);
-  }
-  // The first slip starts at sample 20 (0.010 below the peak of 0.320), bottoms out at sample 23
-  // (0.280) and ends at sample 28, 0.005 above it: snapshots at its start and every second
-  // sample, 20 to 26. The next slips: 44 to 51 (a peak of 0.300), 68 to the end.
-  const std::vector<std::size_t> expected{20, 22, 24, 26, 44, 46, 48, 50, 68, 70};
-  EXPECT_EQ(due, expected);
-}
-
-TEST(SlipTrigger, ARestoredStateDecidesAsTheOriginal) {
-  const std::vector<double> mu = sawtooth(4);
-  for (std::size_t cut = 1; cut < mu.size(); cut += 7) {
-    SlipTrigger straight(0.0045, 3), first(0.0045, 3);
-    for (std::size_t k = 0; k < cut; ++k) {
-      straight.update(mu[k]);
-      first.update(mu[k]);
-    }
-    SlipTrigger resumed(0.0045, 3);
-    resumed.restore(first.state());
-    for (std::size_t k = cut; k < mu.size(); ++k) {
-      ASSERT_EQ(resumed.update(mu[k]), straight.update(mu[k])) << "cut " << cut << " at " << k;
-    }
-  }
 }
 
 }  // namespace
