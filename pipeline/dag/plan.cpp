@@ -96,8 +96,9 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
     }
     std::vector<std::string> events_inputs = shear_keys;
     events_inputs.insert(events_inputs.end(), analyze_keys.begin(), analyze_keys.end());
-    // The snapshot cadence sets the smallest window b-bar's peak is sought in.
-    constexpr std::array<std::string_view, 3> kEventsPaths{"analysis", "outputs.snapshot_interval",
+    // The snapshots' reach sets the smallest window b-bar's peak is sought in.
+    constexpr std::array<std::string_view, 4> kEventsPaths{"analysis", "outputs.sample_interval",
+                                                           "outputs.snapshot_interval",
                                                            "outputs.slip_snapshot_interval"};
     events_keys.push_back(
         make(StageKind::events, pick(c, kEventsPaths), std::move(events_inputs), 1, r, "events"));

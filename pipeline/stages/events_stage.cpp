@@ -56,13 +56,15 @@ void run_events_stage(StageContext& context) {
   options.min_mu_drop = analysis.at("min_mu_drop").get<double>();
   options.spike_sigmas = analysis.at("spike_sigmas").get<double>();
   options.baseline = analysis.at("spike_baseline").get<double>();
-  // At least the cadence of the snapshots a slip has: those taken through it when there are
-  // (outputs.slip_snapshot_interval), else the regular ones, so that its peak is always found.
+  // At least the reach of the snapshots a slip has: those taken through it when there are
+  // (outputs.slip_snapshot_interval; up to a sample interval before its peak and after its
+  // trough), else the regular ones, so that its peak is always found and the spike test's
+  // background is the stick's.
   const nlohmann::json& outputs = context.params().at("outputs");
-  const double slip_cadence = outputs.at("slip_snapshot_interval").get<double>();
+  const bool slip_snapshots = outputs.at("slip_snapshot_interval").get<double>() > 0;
   options.window =
       std::max(analysis.at("peak_window").get<double>(),
-               slip_cadence > 0 ? slip_cadence : outputs.at("snapshot_interval").get<double>());
+               outputs.at(slip_snapshots ? "sample_interval" : "snapshot_interval").get<double>());
   const RunSlipStatistics stats = slip_statistics(read_signals(context.inputs()), options);
 
   std::string rows =

@@ -48,9 +48,10 @@ RunResponse event_response(std::span<const SlipEvent> events, std::span<const do
     const auto [sb, se] = samples_within(tx, stick_to - options.baseline, stick_to);
     std::vector<double> stick;
     for (std::size_t i = sb, e = 0; i < se; ++i) {
-      // Leave out the samples inside a slip (events are in time order).
-      while (e < events.size() && events[e].t_end < tx[i]) ++e;
-      if (e < events.size() && events[e].t_start <= tx[i]) continue;
+      // Leave out the samples in a slip's window (events are in time order): those beside a
+      // slip were taken for it (layer/slip_recorder.hpp) and would crowd the stick phase.
+      while (e < events.size() && events[e].t_end + options.window < tx[i]) ++e;
+      if (e < events.size() && events[e].t_start - options.window <= tx[i]) continue;
       stick.push_back(x[i]);
     }
     if (wb < we && stick.size() >= kMinStickSamples) {

@@ -40,14 +40,35 @@ TEST(EventResponse, ShortStickPhasesAreTestedAgainstABaselineOverSeveral) {
   const auto s = testing::stick_slip(12, 3, 4, 0.04, {0.04, 0.06}, 1e-4, 8);
   const auto events = detect_slip_events(s.t, s.mu);
   ASSERT_EQ(events.size(), 12u);
-  const ResponseOptions short_baseline{.window = 1e-3, .baseline = 1e-3};
+  const ResponseOptions short_baseline{.window = 0.5e-3, .baseline = 1e-3};
   EXPECT_EQ(event_response(events, s.t, s.b_mean, short_baseline).tested, 0u);  // 2 samples
-  const RunResponse b = event_response(events, s.t, s.b_mean, {.window = 1e-3, .baseline = 20e-3});
+  const RunResponse b =
+      event_response(events, s.t, s.b_mean, {.window = 0.5e-3, .baseline = 20e-3});
   EXPECT_EQ(b.tested, 11u);  // all but the first, with 2 stick samples before it
   EXPECT_DOUBLE_EQ(b.spike_fraction, 1.0);
   for (std::size_t k = 1; k < b.events.size(); ++k) {
     EXPECT_TRUE(b.events[k].spike) << k;
     EXPECT_NEAR(b.events[k].background, 3e-3, 1e-4) << k;  // the slips' 6e-3 left out
+  }
+}
+
+// Samples taken beside a slip for it (layer/slip_recorder.hpp: up to the window before its peak
+// and after its trough) are not stick: the background leaves them out.
+TEST(EventResponse, SamplesBesideASlipAreLeftOutOfTheBackground) {
+  auto s = testing::stick_slip(8, 10, 3, 0.04, {0.05}, 0.0, 9);
+  const auto events = detect_slip_events(s.t, s.mu);
+  ASSERT_EQ(events.size(), 8u);
+  for (const SlipEvent& e : events) {
+    for (std::size_t i = 1; i <= 3; ++i) s.b_mean[e.start - i] = s.b_mean[e.end + i] = 9e-3;
+  }
+  // 6 of the 9 stick samples of a phase lie beside a slip.
+  const RunResponse beside =
+      event_response(events, s.t, s.b_mean, {.window = 3.5e-3, .baseline = 50e-3});
+  const RunResponse closer =
+      event_response(events, s.t, s.b_mean, {.window = 0.5e-3, .baseline = 50e-3});
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    EXPECT_NEAR(beside.events[k].background, 3e-3, 1e-4) << k;
+    EXPECT_GT(closer.events[k].background, 5e-3) << k;  // half or more beside a slip
   }
 }
 

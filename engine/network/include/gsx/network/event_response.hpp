@@ -17,7 +17,7 @@ struct ResponseOptions {
   // The peak is sought in [t_start - window, t_end + window].
   double window = 0.0;
   // The background: the stick samples of the `baseline` before the event's t_start - window,
-  // those outside every event's [t_start, t_end] (at least kMinStickSamples of them). A layer
+  // those outside every event's [t_start - window, t_end + window] (at least kMinStickSamples). A layer
   // that slips every few hundred microseconds has stick phases too short to hold a background
   // of their own; the baseline reaches back over several.
   double baseline = std::numeric_limits<double>::infinity();
