@@ -26,6 +26,9 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
+# cairo draws the report's figures, one code path for SVG and PNG (pipeline/report/).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # The arrows run one way: pipeline -> engine/dem and pipeline -> engine/network.
 foreach(component engine/dem engine/network pipeline)

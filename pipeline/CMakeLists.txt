@@ -28,6 +28,10 @@ file(GLOB GSX_SCHEMA_MIGRATIONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/results_
 list(SORT GSX_SCHEMA_MIGRATIONS)
 gsx_embed_text(${GSX_EMBED_DIR}/schema_migrations.cpp
                "std::span<const EmbeddedText> schema_migrations()" list ${GSX_SCHEMA_MIGRATIONS})
+file(GLOB GSX_RESULT_QUERIES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/results_schema/queries/*.sql)
+list(SORT GSX_RESULT_QUERIES)
+gsx_embed_text(${GSX_EMBED_DIR}/result_queries.cpp
+               "std::span<const EmbeddedText> result_queries()" list ${GSX_RESULT_QUERIES})
 gsx_embed_text(${GSX_EMBED_DIR}/experiment_schema.cpp "std::string_view experiment_schema_json()"
                single ${PROJECT_SOURCE_DIR}/experiments/experiment.schema.json)
 gsx_embed_text(${GSX_EMBED_DIR}/quickstart_experiment.cpp
@@ -43,6 +47,7 @@ endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GSX_BUILD_TYPE_UPPER)
 
 add_library(gsx_pipeline STATIC ${GSX_PIPELINE_SOURCES} ${GSX_EMBED_DIR}/schema_migrations.cpp
+            ${GSX_EMBED_DIR}/result_queries.cpp
             ${GSX_EMBED_DIR}/experiment_schema.cpp ${GSX_EMBED_DIR}/quickstart_experiment.cpp)
 target_include_directories(gsx_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gsx_pipeline PUBLIC JSON_DIAGNOSTICS=1
@@ -55,6 +60,7 @@ target_compile_options(gsx_pipeline PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds -Wno-restrict -Wno-stringop-overflow>)
 target_link_libraries(gsx_pipeline PUBLIC gsx_dem gsx_network nlohmann_json::nlohmann_json
                       SQLite::SQLite3 spdlog::spdlog fmt::fmt CLI11::CLI11 Threads::Threads
+                      PkgConfig::CAIRO
                       PRIVATE gsx_compiler_policy)
 
 add_executable(gsx cli/main.cpp)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake g++ clang-format pkg-config
   libeigen3-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libboost-graph-dev
   libspdlog-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-  python3)
+  libcairo2-dev python3)
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(liggghts python3-networkx python3-igraph)
 fi

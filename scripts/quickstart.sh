@@ -10,8 +10,9 @@ gsx=build/release/pipeline/gsx
 workdir="${GSX_WORKDIR:-runs/quickstart}"
 "$gsx" run experiments/quickstart.json --workdir "$workdir"
 "$gsx" status --workdir "$workdir"
+"$gsx" report --workdir "$workdir"
 echo
 echo "Results database: $workdir/gsx.sqlite"
-echo "Figures:          $workdir/figures/ (friction_b_*.svg: mu and b-bar against time)"
+echo "Figures:          $workdir/figures/index.html (every figure, SVG and PNG, with its SQL)"
 echo "Try:"
 echo "  $gsx query --workdir $workdir \"SELECT event_index, t_start, mu_drop, b_mean_before, b_mean_peak FROM run_slip_events\""

@@ -1,82 +1,72 @@
-// `gsx report`: draws the figures of a workdir's newest experiment from its database.
+// `gsx report`: the paper's figures of a workdir's experiment from its database, as SVG and PNG,
+// with DIR/figures/index.html (report/report_page.hpp).
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "exec/workdir.hpp"
-#include "report/run_figures.hpp"
+#include "report/report_page.hpp"
 #include "store/results_store.hpp"
-#include "util/atomic_file.hpp"
 
 namespace gsx::cli {
-namespace {
-
-std::vector<report::RunSeries> load_runs(store::Database& db, const std::string& experiment) {
-  std::vector<report::RunSeries> runs;
-  auto run_rows = db.prepare(
-      "SELECT r.run_id, r.run_label FROM runs r JOIN experiments e USING (experiment_id) "
-      "WHERE e.name = ? AND e.last_run_at = (SELECT max(last_run_at) FROM experiments WHERE name "
-      "= e.name) ORDER BY r.run_id");
-  run_rows.bind(1, experiment);
-  auto series = db.prepare(
-      "SELECT time, mu, thickness, porosity, z_mean FROM run_time_series WHERE run_id = ? "
-      "ORDER BY time");
-  auto network =
-      db.prepare("SELECT time, b_mean, z_mean FROM run_network WHERE run_id = ? ORDER BY snapshot");
-  while (run_rows.step()) {
-    report::RunSeries run;
-    run.label = run_rows.column_text(1);
-    series.bind(1, run_rows.column_int(0));
-    while (series.step()) {
-      run.time.push_back(series.column_double(0));
-      run.mu.push_back(series.column_double(1));
-      run.thickness.push_back(series.column_double(2));
-      run.porosity.push_back(series.column_double(3));
-      run.z_mean.push_back(series.column_double(4));
-    }
-    series.reset();
-    network.bind(1, run_rows.column_int(0));
-    while (network.step()) {
-      run.snapshot_time.push_back(network.column_double(0));
-      run.b_mean.push_back(network.column_double(1));
-      run.snapshot_z_mean.push_back(network.column_double(2));
-    }
-    network.reset();
-    runs.push_back(std::move(run));
-  }
-  return runs;
-}
-
-}  // namespace
 
 void add_report_command(CLI::App& app, int& exit_code) {
   auto* command = app.add_subcommand(
-      "report", "Draw the figures (SVG) of a workdir's newest experiment from its database");
+      "report",
+      "Draw the paper's figures (SVG and PNG) of a workdir's experiment from its database, with "
+      "an HTML page of them all (<workdir>/figures/index.html)");
   struct Options {
     std::string workdir = "runs/quickstart";
     std::string output;
+    std::string experiment;
+    std::optional<long> event;
+    std::optional<long> snapshot;
+    double after_strain = 0.3;
   };
   auto options = std::make_shared<Options>();
   command->add_option("--workdir,-w", options->workdir, "Workdir")->capture_default_str();
   command->add_option("--output,-o", options->output,
                       "Directory for the figures (default: <workdir>/figures)");
+  command->add_option("--experiment", options->experiment,
+                      "Experiment name (default: the one run last in the workdir)");
+  command->add_option("--event", options->event,
+                      "Fig. 2c-d: the slip event (event_index) to zoom on (default: the largest "
+                      "friction drop)");
+  command->add_option("--snapshot", options->snapshot,
+                      "Figs. 5-6: the snapshot to map (default: one in a stick phase)");
+  command
+      ->add_option("--after-strain", options->after_strain,
+                   "Figs. 5-7: leave out the shear before this strain (the transient)")
+      ->capture_default_str();
   command->callback([options, &exit_code] {
     const exec::Workdir workdir{options->workdir};
     try {
       auto store = store::ResultsStore::open_read_only(workdir.database());
-      auto newest = store.database().prepare(
-          "SELECT name FROM experiments ORDER BY last_run_at DESC LIMIT 1");
-      if (!newest.step()) throw UserError("no experiment recorded in " + options->workdir);
-      const std::string name = newest.column_text(0);
-      const auto figures = report::experiment_figures(name, load_runs(store.database(), name));
+      std::string name = options->experiment;
+      if (name.empty()) {
+        auto newest = store.database().prepare(
+            "SELECT name FROM experiments ORDER BY last_run_at DESC LIMIT 1");
+        if (!newest.step()) throw UserError("no experiment recorded in " + options->workdir);
+        name = newest.column_text(0);
+      }
       const std::filesystem::path out =
           options->output.empty() ? workdir.figures() : std::filesystem::path(options->output);
-      std::filesystem::create_directories(out);
-      for (const auto& f : figures) util::write_file_atomically(out / f.file_name, f.svg);
-      fmt::print("{} figure(s) of {} in {}\n", figures.size(), name, out.string());
+      const report::ReportResult result =
+          report::write_report(store.database(), name, workdir.root, out,
+                               {options->event, options->snapshot, options->after_strain});
+      for (const auto& file : result.written) fmt::print("wrote {}\n", file);
+      if (!result.unchanged.empty()) {
+        fmt::print("unchanged: {}\n", fmt::join(result.unchanged, ", "));
+      }
+      for (const auto& p : result.not_applicable) {
+        fmt::print("not drawn: {}: {}\n", p.figure, p.message);
+      }
+      for (const auto& p : result.missing) {
+        fmt::print(stderr, "error: {}: {}\n", p.figure, p.message);
+      }
+      exit_code = result.missing.empty() ? kOk : kFailure;
     } catch (const store::SqliteError& e) {
       throw UserError(e.what(), kBadInput);
     }
-    exit_code = kOk;
   });
 }
 

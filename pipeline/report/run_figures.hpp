@@ -1,9 +1,12 @@
 #pragma once
-// The figures of a run, as in the paper: mu and b-bar against time (fig. 2a, 3), thickness h and
-// z-bar (fig. 2b), z-bar and porosity (fig. 4); and mu of all runs together.
+// The quick-look figures the report stage draws at the end of `gsx run`, from the stages' files:
+// per run mu and b-bar, h and z-bar, z-bar and porosity against time (the paper's figs. 2a-b and
+// 4); mu and b-bar of all runs together. `gsx report` draws the paper's figures from the
+// database (report/paper_figures.hpp).
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "report/chart.hpp"
 
 namespace gsx::report {
 
@@ -15,8 +18,8 @@ struct RunSeries {
 };
 
 struct Figure {
-  std::string file_name;  // e.g. "friction_b_base.svg"
-  std::string svg;
+  std::string name;  // the files' name without extension: <name>.svg, <name>.png
+  Chart chart;
 };
 
 std::vector<Figure> run_figures(const RunSeries& run);
@@ -24,5 +27,10 @@ std::vector<Figure> experiment_figures(const std::string& experiment,
                                        const std::vector<RunSeries>& runs);
 // A run label as a file name part: letters, digits, '-', '.', others replaced by '_'.
 std::string file_safe(const std::string& label);
+// Seconds to milliseconds, for time axes.
+std::vector<double> in_ms(const std::vector<double>& seconds);
+
+// The normalisation of b, said on every axis that shows it (docs/design.md).
+inline constexpr const char* kBMeanLabel = "b-bar (per (N-1)(N-2)/2 pairs)";
 
 }  // namespace gsx::report

@@ -1,5 +1,5 @@
-// report: the SVG figures of every run of the experiment, from the events stages' inputs (the
-// shear segments' time series and the analyze stages' network measures).
+// report: the quick-look figures (SVG and PNG) of every run of the experiment, from the events
+// stages' inputs (the shear segments' time series and the analyze stages' network measures).
 #include <spdlog/spdlog.h>
 
 #include <nlohmann/json.hpp>
@@ -51,7 +51,10 @@ void run_report_stage(StageContext& context) {
   }
   const auto figures =
       report::experiment_figures(context.params()["experiment"].get<std::string>(), runs);
-  for (const auto& figure : figures) context.write_artifact(figure.file_name, figure.svg);
+  for (const auto& figure : figures) {
+    context.write_artifact(figure.name + ".svg", report::render_svg(figure.chart));
+    context.write_artifact(figure.name + ".png", report::render_png(figure.chart));
+  }
   spdlog::info("{} figure(s) for {} run(s)", figures.size(), runs.size());
   context.report_progress(1.0, "report");
 }

@@ -69,7 +69,18 @@ TEST_F(EngineRun, RunsEveryStageKindIntoTheStore) {
             0);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM particle_snapshots"),
             count_rows(db, "SELECT count(*) FROM network_measures"));
-  EXPECT_TRUE(fs::exists(w / "figures" / "friction_b_base.svg"));
+  EXPECT_TRUE(fs::exists(w / "figures" / "quicklook_base.svg"));
+  EXPECT_TRUE(fs::exists(w / "figures" / "quicklook_base.png"));
+
+  // The paper's figures of a real run, from its database, on one page.
+  const auto report = run_process({kGsx, "report", "-w", w.string()});
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+  for (const char* file :
+       {"fig2ab_base.png", "fig2ab_base.svg", "fig4_base.png", "fig5_base.png", "index.html"}) {
+    EXPECT_TRUE(fs::exists(w / "figures" / file)) << file << "\n" << report.output;
+  }
+  const auto again = run_process({kGsx, "report", "-w", w.string()});
+  EXPECT_NE(again.output.find("unchanged: fig2ab_base"), std::string::npos) << again.output;
 
   // Every query shipped for the paper's figures runs on a real workdir, for every experiment and
   // run (parameters unbound) and filtered to one.

@@ -1,0 +1,47 @@
+#include "report/paper_figures.hpp"
+
+#include <fmt/format.h>
+
+namespace gsx::report {
+
+std::vector<RunInfo> experiment_runs(store::Database& db, const std::string& experiment) {
+  // The newest recording of the experiment (a name may have been run with other contents).
+  auto rows = db.prepare(
+      "SELECT r.run_id, r.run_label, coalesce(r.sample_label, ''), r.protocol, "
+      "r.confining_stress, coalesce(json_extract(r.config_json, '$.shear.drive_stiffness'), 0), "
+      "r.lx, r.ly, r.lz FROM runs r JOIN experiments e USING (experiment_id) "
+      "WHERE e.name = ? AND e.last_run_at = (SELECT max(last_run_at) FROM experiments "
+      "WHERE name = e.name) ORDER BY r.run_id");
+  rows.bind(1, experiment);
+  std::vector<RunInfo> runs;
+  while (rows.step()) {
+    runs.push_back({rows.column_int(0), rows.column_text(1), rows.column_text(2),
+                    rows.column_text(3), rows.column_double(4), rows.column_double(5),
+                    rows.column_double(6), rows.column_double(7), rows.column_double(8)});
+  }
+  return runs;
+}
+
+std::string run_title(const RunInfo& run) {
+  if (run.drive_stiffness <= 0) return run.label;
+  return fmt::format(
+      "{} (spring-slider: drive spring {:g} N/m, not the paper's displacement "
+      "control)",
+      run.label, run.drive_stiffness);
+}
+
+PaperFigures paper_figures(store::Database& db, const std::string& experiment,
+                           const std::filesystem::path& workdir, const ReportOptions& options) {
+  PaperFigures out;
+  const std::vector<RunInfo> runs = experiment_runs(db, experiment);
+  if (runs.empty()) {
+    out.missing.push_back({"all", "experiment " + experiment + " has no runs in the database"});
+    return out;
+  }
+  time_figures(db, experiment, runs, options, out);
+  map_figures(db, experiment, runs, workdir, options, out);
+  sample_figures(db, experiment, runs, options, out);
+  return out;
+}
+
+}  // namespace gsx::report
