@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <gsx/dem/checkpoint_bytes.hpp>
 #include <gsx/dem/world.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "layer/snapshot_file.hpp"
 #include "layer/time_series.hpp"
 #include "util/atomic_file.hpp"
+#include "util/sha256.hpp"
 
 namespace gsx::layer {
 namespace {
@@ -36,7 +38,41 @@ struct Progress {
   std::size_t snapshots = 0;
   double time_origin = 0;
   json slip_recorder;  // its detector, stride and queue (resume.json's "slip_recorder")
+  std::vector<std::string> snapshot_sha256;  // of the snapshots written, in order
 };
+
+// SHA-256 of the first `bytes` of a file ("" when it is shorter).
+std::string prefix_sha256(const fs::path& file, std::uintmax_t bytes) {
+  const std::string text = util::read_text_file(file);
+  return text.size() < bytes ? std::string()
+                             : util::sha256_hex(std::string_view(text).substr(0, bytes));
+}
+
+// Why the files of a resume point no longer match it (edited, truncated, lost), or "" when they
+// do: such a resume point is dropped and the run starts again, never continued from wrong data.
+std::string damage(const fs::path& dir, const json& r) {
+  if (!r.contains("rows_sha256") || !r.contains("snapshot_sha256")) {
+    return "it predates checksums";
+  }
+  const auto rows_bytes = r["rows_bytes"].get<std::uintmax_t>();
+  if (prefix_sha256(dir / "time_series.tsv", rows_bytes) != r["rows_sha256"].get<std::string>()) {
+    return "time_series.tsv differs from what it recorded";
+  }
+  const auto first = r["first_snapshot"].get<std::size_t>();
+  const auto& hashes = r["snapshot_sha256"];
+  for (std::size_t k = 0; k < hashes.size(); ++k) {
+    const fs::path file = dir / "snapshots" / snapshot_name(first + k);
+    if (!fs::exists(file) || util::sha256_file(file) != hashes[k].get<std::string>()) {
+      return "snapshots/" + file.filename().string() + " differs from what it recorded";
+    }
+  }
+  const json& slips = r["slip_recorder"];
+  const fs::path queue = dir / slips["queue_file"].get<std::string>();
+  if (!fs::exists(queue) || util::sha256_file(queue) != slips["queue_sha256"].get<std::string>()) {
+    return queue.filename().string() + " differs from what it recorded";
+  }
+  return "";
+}
 
 // The slip recorder's queue beside a checkpoint: the snapshots' texts one after the other in
 // `<checkpoint>.queue`, their steps and lengths in resume.json.
@@ -76,16 +112,31 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
   if (fs::exists(resume_path) && !fs::exists(dir / "time_series.tsv")) fs::remove(resume_path);
   if (!fs::exists(resume_path)) return std::nullopt;
   const json r = json::parse(util::read_text_file(resume_path));
+  std::string problem = damage(dir, r);
+  std::optional<dem::ShearedLayer> layer;
+  if (problem.empty()) {
+    try {
+      layer.emplace(
+          dem::ShearedLayer::load(dir / r["checkpoint"].get<std::string>(), control.threads));
+    } catch (const dem::CheckpointError& e) {
+      problem = e.what();
+    }
+  }
+  if (!problem.empty()) {
+    spdlog::warn("the resume point in {} is not usable ({}): the run starts again", dir.string(),
+                 problem);
+    remove_resume_point(dir);
+    return std::nullopt;
+  }
+  progress.snapshot_sha256 = r["snapshot_sha256"].get<std::vector<std::string>>();
   progress.steps_done = r["steps_done"].get<std::uint64_t>();
   progress.steps = r["steps"].get<std::uint64_t>();
   progress.first_snapshot = r["first_snapshot"].get<std::size_t>();
   progress.snapshots = r["snapshots"].get<std::size_t>();
   progress.time_origin = r["time_origin"].get<double>();
   progress.slip_recorder = r["slip_recorder"];
-  ShearStart state{
-      dem::ShearedLayer::load(dir / r["checkpoint"].get<std::string>(), control.threads),
-      progress.steps, progress.first_snapshot, progress.time_origin,
-      slip_detector_from_json(progress.slip_recorder["detector"])};
+  ShearStart state{std::move(*layer), progress.steps, progress.first_snapshot, progress.time_origin,
+                   slip_detector_from_json(progress.slip_recorder["detector"])};
   fs::resize_file(dir / "time_series.tsv", r["rows_bytes"].get<std::uintmax_t>());
   const std::string first_stale = snapshot_name(progress.first_snapshot + progress.snapshots);
   for (const auto& entry : fs::directory_iterator(dir / "snapshots")) {
@@ -127,6 +178,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
     }
     util::write_file_atomically(
         snapshots_dir / snapshot_name(progress.first_snapshot + progress.snapshots), text);
+    progress.snapshot_sha256.push_back(util::sha256_hex(text));
     ++progress.snapshots;
     last_written_step = step;
   };
@@ -186,6 +238,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
     layer.save(dir / name);
     const json queue = save_queue(recorder.queue(), dir / queue_name);
     util::fsync_directory(dir);
+    const std::uintmax_t rows_bytes = rows.bytes();
     const json r{
         {"steps_done", progress.steps_done},
         {"steps", progress.steps},
@@ -196,8 +249,11 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
          {{"detector", to_json(recorder.detector())},
           {"strides", {{"slip", recorder.strides().slip}, {"tail", recorder.strides().tail}}},
           {"queue", queue},
-          {"queue_file", queue_name}}},
-        {"rows_bytes", rows.bytes()},
+          {"queue_file", queue_name},
+          {"queue_sha256", util::sha256_file(dir / queue_name)}}},
+        {"rows_bytes", rows_bytes},
+        {"rows_sha256", prefix_sha256(rows_path, rows_bytes)},
+        {"snapshot_sha256", progress.snapshot_sha256},
         {"checkpoint", name}};
     util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");
     for (const auto& entry : fs::directory_iterator(dir)) {

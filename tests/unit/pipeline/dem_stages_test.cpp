@@ -131,6 +131,37 @@ TEST_F(DemStages, AStoppedSegmentRunAgainEndsWithTheBytesOfOneNeverStopped) {
   }
 }
 
+// A resume point whose files were damaged after it was saved (a truncated time series, an edited
+// checkpoint) is dropped: the segment starts again and ends with the bytes of one never stopped,
+// instead of continuing from wrong data.
+TEST_F(DemStages, ADamagedResumePointStartsTheSegmentAgain) {
+  run_chain(root / "straight");
+  run(root / "straight", "shear/1");
+  const fs::path straight = root / "straight" / stage("shear/1").key;
+  for (const std::string damage : {"truncated rows", "edited checkpoint"}) {
+    const fs::path w = root / ("damaged " + damage);
+    run_chain(w);
+    stop = true;
+    EXPECT_THROW(run(w, "shear/1"), StageInterrupted);
+    stop = false;
+    const fs::path work = w / stage("shear/1").key / "work";
+    if (damage == "truncated rows") {
+      fs::resize_file(work / "time_series.tsv", fs::file_size(work / "time_series.tsv") / 2);
+    } else {
+      const json r = json::parse(util::read_text_file(work / "resume.json"));
+      std::string bytes = util::read_text_file(work / r["checkpoint"].get<std::string>());
+      bytes[bytes.size() / 2] ^= 0x5a;
+      util::write_file_atomically(work / r["checkpoint"].get<std::string>(), bytes);
+    }
+    run(w, "shear/1");
+    const fs::path dir = w / stage("shear/1").key;
+    for (const char* file : {"time_series.tsv", "segment.json", "snapshots/snapshot_000006.tsv"}) {
+      EXPECT_EQ(util::read_text_file(straight / file), util::read_text_file(dir / file))
+          << damage << ": " << file;
+    }
+  }
+}
+
 // Snapshots through slips (outputs.slip_snapshot_interval) come on top of the regular ones, in
 // time order, and a stopped and resumed segment takes the same ones.
 TEST_F(DemStages, SlipSnapshotsAreExtraAndTheSameInAResumedSegment) {
