@@ -65,7 +65,8 @@ void copy_figures(const std::filesystem::path& stage_dir, const Manifest& manife
                   const Workdir& workdir) {
   std::filesystem::create_directories(workdir.figures());
   for (const auto& artifact : manifest.artifacts) {
-    if (std::filesystem::path(artifact.path).extension() != ".svg") continue;
+    const auto extension = std::filesystem::path(artifact.path).extension();
+    if (extension != ".svg" && extension != ".png") continue;
     util::write_file_atomically(workdir.figures() / std::filesystem::path(artifact.path).filename(),
                                 util::read_text_file(stage_dir / artifact.path));
   }
