@@ -11,6 +11,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_run.hpp"
 #include "util/atomic_file.hpp"
+#include "util/json_input.hpp"
 
 namespace gsx::cli {
 namespace {
@@ -76,9 +77,9 @@ nlohmann::json read_scene_document(const std::string& scene_file) {
     throw UserError(scene_file + ": /: cannot read the file", kBadInput);
   }
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UserError(scene_file + ": /: not valid JSON: " + e.what(), kBadInput);
+    return util::parse_user_json(text);
+  } catch (const util::JsonInputError& e) {
+    throw UserError(scene_file + ": /: " + e.what(), kBadInput);
   }
 }
 

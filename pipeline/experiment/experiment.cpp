@@ -11,6 +11,7 @@
 #include "util/atomic_file.hpp"
 #include "util/did_you_mean.hpp"
 #include "util/embedded_text.hpp"
+#include "util/json_input.hpp"
 #include "util/sha256.hpp"
 
 namespace gsx::experiment {
@@ -136,9 +137,9 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   Diagnostics diagnostics;
   json document;
   try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    diagnostics.add("/", fmt::format("not valid JSON: {}", e.what()));
+    document = util::parse_user_json(text);
+  } catch (const util::JsonInputError& e) {
+    diagnostics.add("/", e.what());
     throw InvalidExperiment(source, std::move(diagnostics));
   }
   const SchemaValidator& schema = experiment_schema();

@@ -9,6 +9,7 @@
 #include "scene/scene.hpp"
 #include "scene/scene_json.hpp"
 #include "util/did_you_mean.hpp"
+#include "util/json_input.hpp"
 
 namespace gsx::scene {
 namespace {
@@ -352,9 +353,9 @@ Scene load_scene(const std::filesystem::path& path) {
   text << file.rdbuf();
   json document;
   try {
-    document = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    diagnostics.add("/", std::string("not valid JSON: ") + e.what());
+    document = util::parse_user_json(text.str());
+  } catch (const util::JsonInputError& e) {
+    diagnostics.add("/", e.what());
     throw InvalidScene(path.string(), diagnostics);
   }
   Scene scene = parse_scene(document, diagnostics);

@@ -1,0 +1,46 @@
+// User JSON (util/json_input.hpp): deep nesting and repeated keys are refused with a message,
+// never a crash or a silently dropped value.
+#include "util/json_input.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace gsx::util {
+namespace {
+
+std::string message_of(const std::string& text) {
+  try {
+    parse_user_json(text);
+  } catch (const JsonInputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(UserJson, RefusesNestingDeeperThanTheLimitWithoutRecursing) {
+  const std::string deep = std::string(300000, '[') + std::string(300000, ']');
+  EXPECT_NE(message_of(deep).find("nested deeper than 64 levels"), std::string::npos);
+  const std::string objects = [] {
+    std::string s;
+    for (int i = 0; i < 100000; ++i) s += "{\"a\":";
+    return s + "1" + std::string(100000, '}');
+  }();
+  EXPECT_NE(message_of(objects).find("nested deeper"), std::string::npos);
+  const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_EQ(message_of(ok), "");
+  EXPECT_EQ(
+      message_of("{\"s\": \"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[\"}"),
+      "");  // brackets inside strings are text
+}
+
+TEST(UserJson, RefusesAKeyGivenTwiceInOneObject) {
+  EXPECT_EQ(message_of(R"({"timestep": "15 ns", "outputs": {"timestep": 1}})"), "");
+  EXPECT_NE(message_of(R"({"timestep": "15 ns", "x": 1, "timestep": "20 ns"})")
+                .find("the key \"timestep\" is given twice"),
+            std::string::npos);
+  EXPECT_NE(message_of("{\"a\": [1, 2").find("not valid JSON"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gsx::util
