@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "report/report_page.hpp"
@@ -148,11 +147,15 @@ TEST_F(Report, DrawsEveryFigureKindAsSvgAndPngOnOnePage) {
   const std::string page = util::read_text_file(root / "figures" / "index.html");
   EXPECT_NE(page.find("A synthetic aspect-ratio series &lt;test&gt;."), std::string::npos);
   EXPECT_NE(page.find("fig7a_aspect_ratio_means.sql"), std::string::npos);
-  const std::regex link(R"re((?:src|href)="([^"#][^"]*)")re");
   int links = 0;
-  for (auto it = std::sregex_iterator(page.begin(), page.end(), link); it != std::sregex_iterator();
-       ++it, ++links) {
-    EXPECT_TRUE(fs::exists(root / "figures" / (*it)[1].str())) << (*it)[1].str();
+  for (const std::string attribute : {"src=\"", "href=\""}) {
+    for (auto at = page.find(attribute); at != std::string::npos; at = page.find(attribute, at)) {
+      at += attribute.size();
+      const std::string target = page.substr(at, page.find('"', at) - at);
+      if (target.rfind('#', 0) == 0) continue;
+      ++links;
+      EXPECT_TRUE(fs::exists(root / "figures" / target)) << target;
+    }
   }
   EXPECT_GE(links, 3 * static_cast<int>(names.size()));
 }
