@@ -17,8 +17,8 @@ struct ResponseOptions {
   // The peak is sought in [t_start - window, t_end + window].
   double window = 0.0;
   // The background: the stick samples of the `baseline` before the event's t_start - window,
-  // those outside every event's [t_start - window, t_end + window] (at least kMinStickSamples). A layer
-  // that slips every few hundred microseconds has stick phases too short to hold a background
+  // those outside every event's [t_start - window, t_end + window] (at least kMinStickSamples). A
+  // layer that slips every few hundred microseconds has stick phases too short to hold a background
   // of their own; the baseline reaches back over several.
   double baseline = std::numeric_limits<double>::infinity();
   // A peak is a spike when it departs from the background, in the expected direction, by more
