@@ -19,6 +19,17 @@ double sample_position(const std::string& label, const std::vector<std::string>&
   return 5.0 + static_cast<double>(std::find(all.begin(), all.end(), label) - all.begin());
 }
 
+// The index of `protocol`'s line in both panels, adding a line of points to each the first time.
+std::size_t line_of_protocol(const std::string& protocol, Panel& first, Panel& second,
+                             std::map<std::string, std::size_t>& lines) {
+  const auto [it, added] = lines.emplace(protocol, first.lines.size());
+  if (added) {
+    first.lines.push_back({protocol, {}, {}, {}, false, true});
+    second.lines.push_back({protocol, {}, {}, {}, false, true});
+  }
+  return it->second;
+}
+
 void fig7a(store::Database& db, const std::string& experiment, const ReportOptions& options,
            PaperFigures& out) {
   const FigureQuery query = query_file(
@@ -37,13 +48,7 @@ void fig7a(store::Database& db, const std::string& experiment, const ReportOptio
   Panel z{"(b) z-bar over the stick phases", {axis}, {"z-bar"}, {}, {}, {}, {}};
   std::map<std::string, std::size_t> line_of;
   for (std::size_t i = 0; i < rows.rows(); ++i) {
-    const std::string& protocol = rows.texts("protocol")[i];
-    if (!line_of.contains(protocol)) {
-      line_of[protocol] = b.lines.size();
-      b.lines.push_back({protocol, {}, {}, {}, false, true});
-      z.lines.push_back({protocol, {}, {}, {}, false, true});
-    }
-    const std::size_t k = line_of[protocol];
+    const std::size_t k = line_of_protocol(rows.texts("protocol")[i], b, z, line_of);
     const double x = sample_position(labels[i], labels);
     b.lines[k].x.push_back(x);
     b.lines[k].y.push_back(rows.numbers("b_mean")[i]);
@@ -184,13 +189,7 @@ void slip_statistics(store::Database& db, const std::string& experiment, PaperFi
   std::map<std::string, std::size_t> line_of;
   for (std::size_t i = 0; i < rows.rows(); ++i) {
     if (!(rows.numbers("events")[i] > 0)) continue;
-    const std::string& protocol = rows.texts("protocol")[i];
-    if (!line_of.contains(protocol)) {
-      line_of[protocol] = drop.lines.size();
-      drop.lines.push_back({protocol, {}, {}, {}, false, true});
-      spike.lines.push_back({protocol, {}, {}, {}, false, true});
-    }
-    const std::size_t k = line_of[protocol];
+    const std::size_t k = line_of_protocol(rows.texts("protocol")[i], drop, spike, line_of);
     const double mpa = rows.numbers("carried_mpa")[i];
     drop.lines[k].x.push_back(mpa);
     drop.lines[k].y.push_back(rows.numbers("mean_mu_drop")[i]);
