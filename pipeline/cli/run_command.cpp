@@ -3,13 +3,14 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <thread>
-
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "exec/child_process.hpp"
+#include "exec/cpu_allocation.hpp"
+#include "exec/local_executor.hpp"
 #include "exec/plan_explanation.hpp"
 #include "exec/run_experiment.hpp"
+#include "exec/slurm_executor.hpp"
 #include "stages/physics_version.hpp"
 
 namespace gsx::cli {
@@ -20,17 +21,22 @@ void add_run_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string file;
     std::string workdir;
-    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int jobs = exec::available_cpus();
     int retries = 0;
     bool dry_run = false;
     std::string progress = "auto";
+    std::string executor;
+    bool follow = false;
   };
   auto options = std::make_shared<Options>();
   command->add_option("experiment", options->file, "Experiment JSON (default: the quickstart)")
       ->check(CLI::ExistingFile);
   command->add_option("--workdir,-w", options->workdir,
                       "Directory for stages and the database (default: runs/<experiment name>)");
-  command->add_option("--jobs,-j", options->jobs, "Cores to use for concurrent stages")
+  command
+      ->add_option("--jobs,-j", options->jobs,
+                   "Cores to use for concurrent stages (local executor; default: the CPUs this "
+                   "process may use)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("--retries", options->retries, "Times a failed stage is tried again")
@@ -43,6 +49,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
                    "bar (redrawn line), log (periodic lines) or auto (bar on a terminal)")
       ->check(CLI::IsMember({"auto", "bar", "log"}))
       ->capture_default_str();
+  command
+      ->add_option("--executor", options->executor,
+                   "local or slurm (default: the experiment's execution.executor, else local)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  command->add_flag("--follow,-f", options->follow,
+                    "slurm: stay until every job has ended, ingesting as they finish (default: "
+                    "submit and return)");
   command->callback([options, &exit_code] {
     const auto experiment = load_experiment_or_fail(options->file);
     const exec::Workdir workdir{options->workdir.empty() ? default_workdir(experiment)
@@ -59,31 +72,49 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::filesystem::create_directories(workdir.root);
     set_up_logging(workdir.log_file());
     for (const auto& w : experiment.warnings) spdlog::warn("{}: {}", w.path, w.reason);
+    const std::string executor_name =
+        options->executor.empty() ? experiment.executor : options->executor;
     exec::RunOptions run_options;
-    run_options.jobs = options->jobs;
     run_options.retries = options->retries;
-    run_options.worker_command = {exec::current_executable().string(), "worker"};
     run_options.terminal =
         options->progress == "bar" || (options->progress == "auto" && ::isatty(STDERR_FILENO));
     run_options.physics_version = version;
+    const std::vector<std::string> worker{exec::current_executable().string(), "worker"};
+    std::unique_ptr<exec::Executor> executor;
+    if (executor_name == "slurm") {
+      executor = std::make_unique<exec::SlurmExecutor>(experiment.slurm, worker);
+      run_options.follow = options->follow;
+    } else {
+      executor = std::make_unique<exec::LocalExecutor>(options->jobs, worker);
+    }
     exec::RunSummary summary;
     try {
-      summary = exec::run_experiment(experiment, plan, workdir, run_options);
+      summary = exec::run_experiment(experiment, plan, workdir, run_options, *executor);
     } catch (const exec::WorkdirLocked& e) {
       throw UserError(e.what(), kLocked);
+    } catch (const exec::SchedulerUnavailable& e) {
+      throw UserError(e.what() + std::string("; nothing more was submitted"), kFailure);
     }
-    spdlog::info("{}: {} of {} stage(s) done, {} failed, {} skipped, {} pending{}", experiment.name,
-                 summary.done, summary.total, summary.failed, summary.skipped, summary.pending,
+    spdlog::info("{}: {} of {} stage(s) done, {} failed, {} skipped, {} pending{}{}",
+                 experiment.name, summary.done, summary.total, summary.failed, summary.skipped,
+                 summary.pending,
+                 summary.queued ? fmt::format(", {} queued on SLURM", summary.queued) : "",
                  summary.recomputed ? fmt::format(", {} recomputed", summary.recomputed) : "");
     spdlog::info("database: {}", workdir.database().string());
-    if (summary.interrupted) {
+    for (const auto& f : summary.failures) {
+      spdlog::error("stage {} ({}) failed with exit code {}; log: {}", f.name, f.key.substr(0, 12),
+                    f.exit_code, f.log_path);
+    }
+    if (summary.queued > 0) {
+      spdlog::info(
+          "the jobs run without gsx: `gsx status -w {0}` shows them, `gsx run` again ingests "
+          "what finished, `gsx cancel -w {0}` stops them",
+          workdir.root.string());
+    }
+    if (summary.interrupted && summary.queued == 0) {
       spdlog::warn("interrupted; run the same command again to resume");
       exit_code = kInterrupted;
     } else if (summary.failed > 0) {
-      for (const auto& f : summary.failures) {
-        spdlog::error("stage {} ({}) failed with exit code {}; log: {}", f.name,
-                      f.key.substr(0, 12), f.exit_code, f.log_path);
-      }
       exit_code = kFailure;
     } else {
       exit_code = kOk;

@@ -105,6 +105,21 @@ void check_series_and_protocols(const SchemaValidator& schema, json& canonical,
   }
 }
 
+SlurmSettings slurm_settings(const json& section) {
+  SlurmSettings slurm;
+  slurm.partition = section.value("partition", "");
+  slurm.account = section.value("account", "");
+  slurm.qos = section.value("qos", "");
+  if (section.contains("time_limit")) {
+    for (const auto& [kind, seconds] : section["time_limit"].items()) {
+      slurm.time_limit_seconds[kind] = seconds.get<double>();
+    }
+  }
+  slurm.signal_before_limit_seconds = section["signal_before_limit"].get<double>();
+  slurm.extra_args = section["extra_args"].get<std::vector<std::string>>();
+  return slurm;
+}
+
 }  // namespace
 
 std::string base_pointer(const std::string& dotted) {
@@ -172,6 +187,8 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   experiment.warnings = warnings.items();
   experiment.shear_threads = canonical["execution"]["shear_threads"].get<int>();
   experiment.analyze_threads = canonical["execution"]["analyze_threads"].get<int>();
+  experiment.executor = canonical["execution"]["executor"].get<std::string>();
+  experiment.slurm = slurm_settings(canonical["execution"]["slurm"]);
   experiment.hash = util::sha256_hex(canonical.dump());
   experiment.canonical = std::move(canonical);
   return experiment;

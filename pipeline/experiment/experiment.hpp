@@ -28,6 +28,16 @@ struct RunSpec {
   std::int64_t seed = 0;
 };
 
+// execution.slurm: how the slurm executor submits stages (docs/cluster.md).
+struct SlurmSettings {
+  std::string partition;  // empty: the cluster's default
+  std::string account;
+  std::string qos;
+  std::map<std::string, double> time_limit_seconds;  // by stage kind; absent: the partition's
+  double signal_before_limit_seconds = 300.0;
+  std::vector<std::string> extra_args;  // more sbatch arguments, one element each
+};
+
 struct Experiment {
   std::string name;
   std::string source;        // file name, or "<embedded quickstart>"
@@ -35,6 +45,8 @@ struct Experiment {
   std::string hash;          // SHA-256 of canonical.dump()
   int shear_threads = 1;
   int analyze_threads = 1;
+  std::string executor = "local";  // execution.executor: local or slurm
+  SlurmSettings slurm;
   std::vector<RunSpec> runs;
   std::vector<Diagnostic> warnings;  // e.g. a run that may leave the quasi-static regime
 };

@@ -16,7 +16,8 @@ struct UnitSpelling {
   double factor;
 };
 
-constexpr std::array<UnitSpelling, 32> kSpellings{{
+// "µ" is the micro sign (U+00B5), "μ" the Greek letter mu (U+03BC): keyboards give either.
+constexpr std::array<UnitSpelling, 37> kSpellings{{
     {"m", "m", 1.0},           {"cm", "m", 1e-2},         {"mm", "m", 1e-3},
     {"um", "m", 1e-6},         {"µm", "m", 1e-6},         {"nm", "m", 1e-9},
     {"Pa", "Pa", 1.0},         {"kPa", "Pa", 1e3},        {"MPa", "Pa", 1e6},
@@ -27,7 +28,9 @@ constexpr std::array<UnitSpelling, 32> kSpellings{{
     {"mN", "N", 1e-3},         {"kg/m^3", "kg/m^3", 1.0}, {"kg/m3", "kg/m^3", 1.0},
     {"g/cm^3", "kg/m^3", 1e3}, {"1/s", "1/s", 1.0},       {"Hz", "1/s", 1.0},
     {"kg", "kg", 1.0},         {"g", "kg", 1e-3},         {"N/m", "N/m", 1.0},
-    {"kN/m", "N/m", 1e3},      {"mg", "kg", 1e-6},
+    {"kN/m", "N/m", 1e3},      {"mg", "kg", 1e-6},        {"μm", "m", 1e-6},
+    {"μm/s", "m/s", 1e-6},     {"μs", "s", 1e-6},         {"min", "s", 60.0},
+    {"h", "s", 3600.0},
 }};
 
 std::string_view trim(std::string_view s) {

@@ -1,0 +1,262 @@
+#include "exec/orchestrator.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <deque>
+#include <fstream>
+
+#include "dag/plan_format.hpp"
+#include "exec/worker.hpp"
+#include "stages/manifest.hpp"
+#include "stages/stage_context.hpp"
+#include "util/atomic_file.hpp"
+
+namespace gsx::exec {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using stages::Manifest;
+using store::StageStatus;
+
+const Workdir& with_stage_directory(const Workdir& workdir) {
+  std::filesystem::create_directories(workdir.stages());
+  return workdir;
+}
+
+void copy_figures(const std::filesystem::path& stage_dir, const Manifest& manifest,
+                  const Workdir& workdir) {
+  std::filesystem::create_directories(workdir.figures());
+  for (const auto& artifact : manifest.artifacts) {
+    const auto extension = std::filesystem::path(artifact.path).extension();
+    if (extension != ".svg" && extension != ".png") continue;
+    util::write_file_atomically(workdir.figures() / std::filesystem::path(artifact.path).filename(),
+                                util::read_text_file(stage_dir / artifact.path));
+  }
+}
+
+RunningStageProgress read_progress(const std::filesystem::path& dir, std::string name,
+                                   Clock::time_point started) {
+  RunningStageProgress p{std::move(name), 0.0,
+                         std::chrono::duration<double>(Clock::now() - started).count()};
+  try {
+    const auto j = nlohmann::json::parse(util::read_text_file(dir / stages::kProgressFile));
+    p.fraction = j.at("fraction").get<double>();
+    p.elapsed_seconds = j.at("elapsed_seconds").get<double>();
+  } catch (const std::exception&) {
+    // No progress written yet.
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string log_tail(const std::filesystem::path& log, std::size_t lines) {
+  std::ifstream in(log);
+  std::deque<std::string> tail;
+  std::string line;
+  while (std::getline(in, line)) {
+    tail.push_back(line);
+    if (tail.size() > lines) tail.pop_front();
+  }
+  std::string text;
+  for (const auto& l : tail) text += l + "\n";
+  return text;
+}
+
+Orchestrator::Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
+                           const Workdir& workdir, std::string physics_version, int retries)
+    : experiment_(experiment),
+      plan_(plan),
+      workdir_(workdir),
+      physics_version_(std::move(physics_version)),
+      retries_(retries),
+      lock_(with_stage_directory(workdir)),
+      store_(store::ResultsStore::open_for_writing(workdir.database())),
+      slots_(plan.size()) {
+  if (lock_.taken_over_from()) {
+    spdlog::warn("took over the lock of {}, which is no longer running", *lock_.taken_over_from());
+  }
+  const std::int64_t experiment_id = store_.record_experiment(experiment, utc_now());
+  const auto run_ids = store_.record_runs(experiment_id, experiment);
+  store_.record_plan(plan, run_ids, physics_version_, "stages");
+  reconcile();
+}
+
+std::filesystem::path Orchestrator::stage_dir(std::size_t index) const {
+  return workdir_.stage(plan_.stage(index).key);
+}
+
+std::string Orchestrator::stage_name(std::size_t index) const {
+  return dag::describe_stage(plan_.stage(index), experiment_);
+}
+
+std::optional<std::int64_t> Orchestrator::seed_of(std::size_t index) const {
+  return experiment_.runs[plan_.stage(index).placements.front().run].seed;
+}
+
+void Orchestrator::reconcile() {
+  const auto records = store_.stage_records();
+  for (std::size_t i = 0; i < plan_.size(); ++i) {
+    const auto& stage = plan_.stage(i);
+    const auto dir = stage_dir(i);
+    const auto& record = records.at(stage.key);
+    std::optional<Manifest> manifest;
+    try {
+      manifest = stages::read_manifest(dir);
+    } catch (const std::exception& e) {
+      spdlog::warn("{}; recomputing the stage", e.what());
+    }
+    if (manifest) {
+      const auto damaged = stages::damaged_artifacts(dir, *manifest);
+      if (damaged.empty()) {
+        if (record.status != StageStatus::done) {
+          store_.ingest(dir, *manifest, experiment_, seed_of(i));
+          if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir_);
+        }
+        slots_[i].state = StageStatus::done;
+        continue;
+      }
+      spdlog::warn("{} ({}): artifact {} does not match its SHA-256; recomputing", stage_name(i),
+                   stage.key.substr(0, 12), damaged.front());
+      std::filesystem::remove(dir / stages::kManifestFile);
+      ++recomputed_;
+    }
+    if (record.status != StageStatus::pending) store_.mark_status(stage.key, StageStatus::pending);
+  }
+}
+
+bool Orchestrator::launchable(std::size_t index) const {
+  return slots_[index].state == StageStatus::pending && !slots_[index].held;
+}
+
+bool Orchestrator::inputs_done(std::size_t index) const {
+  const auto inputs = plan_.input_indices(index);
+  return std::all_of(inputs.begin(), inputs.end(),
+                     [&](std::size_t k) { return slots_[k].state == StageStatus::done; });
+}
+
+bool Orchestrator::any_launchable_with_inputs_done() const {
+  for (std::size_t i = 0; i < plan_.size(); ++i) {
+    if (launchable(i) && inputs_done(i)) return true;
+  }
+  return false;
+}
+
+void Orchestrator::prepare(std::size_t index, int threads) {
+  const auto& stage = plan_.stage(index);
+  const auto dir = stage_dir(index);
+  std::filesystem::create_directories(dir);
+  const stages::StageSpec spec{stage.key,    stage.kind, stage.params,
+                               stage.inputs, threads,    physics_version_};
+  const std::string text = spec.to_json().dump(2) + "\n";
+  const auto path = dir / stages::kStageSpecFile;
+  if (std::filesystem::exists(path) && util::read_text_file(path) == text) return;
+  util::write_file_atomically(path, text);
+}
+
+void Orchestrator::mark_started(std::size_t index, std::int64_t id, const std::string& where,
+                                bool new_attempt) {
+  slots_[index].state = StageStatus::running;
+  slots_[index].started = Clock::now();
+  if (new_attempt) {
+    store_.mark_running(plan_.stage(index).key, id, where, utc_now());
+  } else {
+    store_.mark_status(plan_.stage(index).key, StageStatus::running);
+  }
+}
+
+void Orchestrator::skip_dependants(std::size_t failed) {
+  std::vector<std::size_t> todo{failed};
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    for (std::size_t d : plan_.dependents(i)) {
+      if (slots_[d].state != StageStatus::pending && slots_[d].state != StageStatus::running) {
+        continue;
+      }
+      slots_[d].state = StageStatus::skipped;
+      store_.mark_status(plan_.stage(d).key, StageStatus::skipped,
+                         "input " + plan_.stage(failed).key.substr(0, 12) + " failed");
+      todo.push_back(d);
+    }
+  }
+}
+
+void Orchestrator::finish(const StageEnd& end, bool stopping) {
+  const std::size_t i = end.index;
+  Slot& slot = slots_[i];
+  if (slot.state != StageStatus::running) return;  // e.g. skipped when an input failed
+  const auto& stage = plan_.stage(i);
+  const auto dir = stage_dir(i);
+  const std::string name = stage_name(i);
+  std::optional<Manifest> manifest;
+  if (end.kind == StageEnd::Kind::exited && end.exit_code == 0)
+    manifest = stages::read_manifest(dir);
+  if (manifest) {
+    if (end.cpu_seconds) manifest->worker.cpu_seconds = *end.cpu_seconds;
+    if (end.peak_memory_bytes) manifest->worker.peak_memory_bytes = *end.peak_memory_bytes;
+    const std::size_t rows = store_.ingest(dir, *manifest, experiment_, seed_of(i));
+    if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir_);
+    slot.state = StageStatus::done;
+    spdlog::info("done: {} in {:.1f} s ({} rows)", name, manifest->worker.wall_seconds, rows);
+    return;
+  }
+  const bool interrupted =
+      end.kind == StageEnd::Kind::interrupted ||
+      (end.kind == StageEnd::Kind::exited && (stopping || end.exit_code == kWorkerInterrupted));
+  if (interrupted || end.kind == StageEnd::Kind::stopped) {
+    slot.state = StageStatus::pending;
+    slot.held = end.kind == StageEnd::Kind::stopped || stopping;
+    const std::string reason = end.reason.empty() ? "interrupted" : end.reason;
+    store_.mark_status(stage.key, StageStatus::pending, reason);
+    spdlog::info("{}: {} ({})", slot.held ? "stopped" : "interrupted", name,
+                 slot.held ? reason + "; resumes on the next gsx run" : reason + "; continuing");
+    return;
+  }
+  ++slot.failures_here;
+  const auto log = dir / "stage.log";
+  const std::string tail = log_tail(log, 20);
+  if (slot.failures_here <= retries_) {
+    slot.state = StageStatus::pending;
+    store_.mark_status(stage.key, StageStatus::pending, tail);
+    spdlog::warn("failed: {} (exit {}), retrying ({} of {})", name, end.exit_code,
+                 slot.failures_here, retries_);
+    return;
+  }
+  slot.state = StageStatus::failed;
+  store_.mark_status(stage.key, StageStatus::failed, tail);
+  spdlog::error("failed: {} (exit {}); log {}:\n{}", name, end.exit_code, log.string(), tail);
+  failures_.push_back({name, stage.key, end.exit_code, log.string(), tail});
+  skip_dependants(i);
+}
+
+RunProgress Orchestrator::progress() const {
+  RunProgress progress;
+  progress.total = plan_.size();
+  for (std::size_t i = 0; i < plan_.size(); ++i) {
+    if (slots_[i].state == StageStatus::done) ++progress.done;
+    if (slots_[i].state == StageStatus::failed) ++progress.failed;
+    if (slots_[i].state == StageStatus::running) {
+      progress.running.push_back(read_progress(stage_dir(i), stage_name(i), slots_[i].started));
+    }
+  }
+  return progress;
+}
+
+RunSummary Orchestrator::summary(bool interrupted) const {
+  RunSummary summary;
+  summary.total = plan_.size();
+  for (const auto& s : slots_) {
+    if (s.state == StageStatus::done) ++summary.done;
+    if (s.state == StageStatus::failed) ++summary.failed;
+    if (s.state == StageStatus::skipped) ++summary.skipped;
+    if (s.state == StageStatus::pending) ++summary.pending;
+    if (s.state == StageStatus::running) ++summary.queued;
+  }
+  summary.recomputed = recomputed_;
+  summary.interrupted = interrupted;
+  summary.failures = failures_;
+  return summary;
+}
+
+}  // namespace gsx::exec

@@ -1,0 +1,37 @@
+#include "exec/slurm_job_record.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "util/atomic_file.hpp"
+
+namespace gsx::exec {
+
+std::optional<SlurmJobRecord> read_slurm_job(const std::filesystem::path& stage_dir) {
+  const auto path = stage_dir / kSlurmJobFile;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    const auto document = nlohmann::json::parse(util::read_text_file(path));
+    return SlurmJobRecord{document.at("job_id").get<std::string>(),
+                          document.at("depends_on").get<std::vector<std::string>>(),
+                          document.at("submitted_at").get<std::string>()};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void write_slurm_job(const std::filesystem::path& stage_dir, const SlurmJobRecord& record) {
+  const nlohmann::json document{{"job_id", record.job_id},
+                                {"depends_on", record.depends_on},
+                                {"submitted_at", record.submitted_at}};
+  util::write_file_atomically(stage_dir / kSlurmJobFile, document.dump(2) + "\n");
+}
+
+std::int64_t slurm_job_number(const std::string& job_id) {
+  try {
+    return std::stoll(job_id.substr(0, job_id.find('_')));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace gsx::exec
