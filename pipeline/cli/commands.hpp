@@ -34,6 +34,7 @@ class UserError : public std::runtime_error {
 // Registration functions, one per subcommand (cli/<verb>_command.cpp).
 void add_run_command(CLI::App& app, int& exit_code);
 void add_status_command(CLI::App& app, int& exit_code);
+void add_cancel_command(CLI::App& app, int& exit_code);
 void add_query_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
 void add_dag_command(CLI::App& app, int& exit_code);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   // Subcommands register here, one line each.
   gsx::cli::add_run_command(app, exit_code);
   gsx::cli::add_status_command(app, exit_code);
+  gsx::cli::add_cancel_command(app, exit_code);
   gsx::cli::add_query_command(app, exit_code);
   gsx::cli::add_validate_command(app, exit_code);
   gsx::cli::add_dag_command(app, exit_code);

@@ -2,6 +2,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "exec/worker.hpp"
+#include "stages/physics_version.hpp"
 
 namespace gsx::cli {
 
@@ -14,7 +15,8 @@ void add_worker_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingDirectory);
   command->callback([stage_dir, &exit_code] {
     set_up_logging();
-    exit_code = exec::run_worker(*stage_dir, stages::stage_kinds(), joined_command_line());
+    exit_code = exec::run_worker(*stage_dir, stages::stage_kinds(), stages::physics_version(),
+                                 joined_command_line());
   });
 }
 

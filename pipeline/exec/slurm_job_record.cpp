@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stages/manifest.hpp"
 #include "util/atomic_file.hpp"
 
 namespace gsx::exec {
@@ -24,6 +25,19 @@ void write_slurm_job(const std::filesystem::path& stage_dir, const SlurmJobRecor
                                 {"depends_on", record.depends_on},
                                 {"submitted_at", record.submitted_at}};
   util::write_file_atomically(stage_dir / kSlurmJobFile, document.dump(2) + "\n");
+}
+
+std::map<std::string, SlurmJobRecord> unfinished_slurm_jobs(
+    const std::filesystem::path& stages_dir) {
+  std::map<std::string, SlurmJobRecord> jobs;
+  if (!std::filesystem::is_directory(stages_dir)) return jobs;
+  for (const auto& entry : std::filesystem::directory_iterator(stages_dir)) {
+    if (std::filesystem::exists(entry.path() / stages::kManifestFile)) continue;
+    if (auto record = read_slurm_job(entry.path())) {
+      jobs.emplace(entry.path().filename().string(), std::move(*record));
+    }
+  }
+  return jobs;
 }
 
 std::int64_t slurm_job_number(const std::string& job_id) {

@@ -4,6 +4,7 @@
 // gsx cancel ask the scheduler about. The manifest, not this record, says whether the stage is
 // done.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ struct SlurmJobRecord {
 // treated as never submitted, which costs at most a second job that the stage's lock turns away).
 std::optional<SlurmJobRecord> read_slurm_job(const std::filesystem::path& stage_dir);
 void write_slurm_job(const std::filesystem::path& stage_dir, const SlurmJobRecord& record);
+
+// Every recorded job of a workdir's stages that have no manifest yet, by stage key.
+std::map<std::string, SlurmJobRecord> unfinished_slurm_jobs(
+    const std::filesystem::path& stages_dir);
 
 // The numeric part of a job id ("123" of "123_4"), for the stages table's pid column.
 std::int64_t slurm_job_number(const std::string& job_id);

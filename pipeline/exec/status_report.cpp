@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "exec/progress_display.hpp"
+#include "exec/slurm_job_record.hpp"
+#include "exec/slurm_scheduler.hpp"
+#include "stages/manifest.hpp"
 #include "stages/stage_context.hpp"
 #include "store/results_store.hpp"
 #include "util/atomic_file.hpp"
@@ -34,6 +37,41 @@ void add_progress(const Workdir& workdir, StageStatusLine& line) {
     // Not started writing progress yet.
   }
 }
+
+// What SLURM says of the jobs recorded in the stage directories, asked once (empty when there are
+// none or the scheduler cannot answer).
+class SlurmView {
+ public:
+  explicit SlurmView(const Workdir& workdir) : jobs_(unfinished_slurm_jobs(workdir.stages())) {
+    if (jobs_.empty()) return;
+    try {
+      states_ = SlurmScheduler().job_states();
+    } catch (const SchedulerUnavailable&) {
+      answered_ = false;
+    }
+  }
+  // Sets status and where of a stage that has a job; false when it has none.
+  bool describe(StageStatusLine& line) const {
+    const auto job = jobs_.find(line.key);
+    if (job == jobs_.end()) return false;
+    const std::string& id = job->second.job_id;
+    const auto state = states_.find(id);
+    const std::string scheduler_state = !answered_               ? "?"
+                                        : state == states_.end() ? "FORGOTTEN"
+                                                                 : state->second;
+    line.where = fmt::format("slurm job {} {}", id, scheduler_state);
+    line.status = scheduler_state == "PENDING"           ? "queued"
+                  : scheduler_state == "RUNNING"         ? "running"
+                  : slurm_state_is_live(scheduler_state) ? "queued"
+                                                         : "ended";  // resubmitted by gsx run
+    return true;
+  }
+
+ private:
+  std::map<std::string, SlurmJobRecord> jobs_;
+  std::map<std::string, std::string> states_;
+  bool answered_ = true;
+};
 
 }  // namespace
 
@@ -62,6 +100,7 @@ WorkdirStatus read_status(const Workdir& workdir, const std::string& experiment_
       "WHERE r.experiment_id = ? ORDER BY r.run_id, s.rowid");
   rows.bind(1, id);
   std::map<std::int64_t, std::size_t> run_index;
+  const SlurmView slurm(workdir);
   while (rows.step()) {
     const std::int64_t run_id = rows.column_int(0);
     auto [it, inserted] = run_index.emplace(run_id, status.runs.size());
@@ -77,7 +116,12 @@ WorkdirStatus read_status(const Workdir& workdir, const std::string& experiment_
     line.status = rows.column_text(5);
     line.attempts = static_cast<int>(rows.column_int(6));
     line.progress = rows.is_null(7) ? 0.0 : rows.column_double(7);
-    if (line.status == "running") {
+    if (line.status != "done" &&
+        std::filesystem::exists(workdir.stage(line.key) / stages::kManifestFile)) {
+      line.status = "finished";  // its manifest is written; the next gsx run ingests it
+    } else if (line.status != "done" && slurm.describe(line)) {
+      if (line.status == "running") add_progress(workdir, line);
+    } else if (line.status == "running") {
       if (!status.run_active) {
         line.status = "stale";  // its gsx run is gone; the next run resets it
       } else {

@@ -1,6 +1,8 @@
 #pragma once
 // `gsx status`: per run and per stage, state, progress and ETA, from the database (read-only)
-// and the running stages' progress files.
+// and the running stages' progress files; for stages submitted to SLURM, the job id and what the
+// scheduler says of it beside the workdir's truth (a stage with a manifest is finished, whatever
+// the scheduler says; "finished" until gsx run ingests it).
 #include <string>
 #include <vector>
 
@@ -16,7 +18,7 @@ struct StageStatusLine {
   int attempts = 0;
   double progress = 0.0;
   double eta_seconds = -1.0;
-  std::string where;  // host:pid of a running stage
+  std::string where;  // host:pid of a running stage, or its SLURM job and the job's state
   std::string error;  // first line of the error of a failed stage
 };
 

@@ -39,7 +39,7 @@ double seconds(const timeval& t) {
 }  // namespace
 
 int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRegistry& kinds,
-               const std::string& command_line) {
+               const std::string& physics_version, const std::string& command_line) {
   struct sigaction action {};
   action.sa_handler = request_stop;
   sigemptyset(&action.sa_mask);
@@ -61,6 +61,14 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
   const std::string started_at = utc_now();
   try {
     const stages::StageSpec spec = read_spec(stage_dir);
+    if (spec.physics_version != physics_version) {
+      throw std::runtime_error(
+          "this stage was planned for physics version " + spec.physics_version + ", this gsx is " +
+          physics_version +
+          ": another build or a CPU with another floating-point fingerprint would not give the "
+          "same bits; run the same gsx build on nodes of one kind (docs/cluster.md, \"Mixing "
+          "builds\"), or plan again with this one (gsx run)");
+    }
     const stages::StageFunction* kind = kinds.find(spec.kind);
     if (kind == nullptr) {
       throw std::runtime_error("no function registered for stage kind " +

@@ -15,7 +15,9 @@ inline constexpr int kWorkerDone = 0;
 inline constexpr int kWorkerFailed = 1;
 inline constexpr int kWorkerInterrupted = 130;  // stopped by SIGINT/SIGTERM after checkpointing
 
+// Refuses (kWorkerFailed) a stage whose stage.json names another physics version than
+// `physics_version`, this build's: another build or CPU could give other bits (docs/cluster.md).
 int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRegistry& kinds,
-               const std::string& command_line);
+               const std::string& physics_version, const std::string& command_line);
 
 }  // namespace gsx::exec

@@ -1,6 +1,7 @@
 #include "synthetic_stages.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -60,6 +61,7 @@ void synthetic_shear(StageContext& context) {
   if (std::filesystem::exists(resume_path) && std::filesystem::exists(rows_path)) {
     const json resume = json::parse(util::read_text_file(resume_path));
     done = resume["rows"].get<std::size_t>();
+    spdlog::info("synthetic shear resumes from its checkpoint at row {}", done);
     std::filesystem::resize_file(rows_path, resume["bytes"].get<std::uintmax_t>());
   } else {
     util::write_file_atomically(
