@@ -58,8 +58,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                     "submit and return)");
   command->callback([options, &exit_code] {
     const auto experiment = load_experiment_or_fail(options->file);
-    const exec::Workdir workdir{options->workdir.empty() ? default_workdir(experiment)
-                                                         : std::filesystem::path(options->workdir)};
+    // Absolute: workers start in their stage directory (sbatch --chdir), not here.
+    const exec::Workdir workdir{std::filesystem::absolute(
+        options->workdir.empty() ? default_workdir(experiment)
+                                 : std::filesystem::path(options->workdir))};
     const std::string version = stages::physics_version();
     const auto plan = dag::build_plan(experiment, version);
     if (options->dry_run) {

@@ -20,3 +20,17 @@ target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET
   GSX_QUERIES_DIR="${PROJECT_SOURCE_DIR}/results_schema/queries")
 add_dependencies(test_pipeline_engine_run gsx)
 gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS integration)
+
+# Against a real SLURM (scripts/slurm-local.sh): one test at a time, the cluster is shared. The
+# time-limit and quickstart tests take minutes: "slow", left out of the sanitizer run.
+add_executable(test_pipeline_slurm slurm_test.cpp gsx_process.cpp)
+target_link_libraries(test_pipeline_slurm PRIVATE gsx_pipeline GTest::gtest_main
+                      gsx_compiler_policy)
+target_compile_definitions(test_pipeline_slurm PRIVATE
+  GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>" GSX_BINARY="$<TARGET_FILE:gsx>")
+add_dependencies(test_pipeline_slurm gsx_synthetic gsx)
+gtest_discover_tests(test_pipeline_slurm TEST_FILTER "-*TimeLimit*:*Quickstart*"
+                     PROPERTIES LABELS "integration;slurm" RESOURCE_LOCK slurm)
+gtest_discover_tests(test_pipeline_slurm TEST_FILTER "*TimeLimit*:*Quickstart*"
+                     PROPERTIES LABELS "integration;slurm;slow" RESOURCE_LOCK slurm
+                     TIMEOUT 900)

@@ -200,6 +200,30 @@ TEST_F(Executor, KillNineAtSeveralPointsThenResumeEqualsAnUninterruptedRun) {
   EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM time_series"), 450);
 }
 
+TEST_F(Executor, AWorkerRefusesAStagePlannedByABuildWithAnotherFloatingPointFingerprint) {
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  fs::path stage;
+  for (const auto& entry : fs::directory_iterator(w / "stages")) {
+    std::ifstream in(entry.path() / "stage.json");
+    const std::string spec((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (spec.find("\"kind\": \"pack\"") != std::string::npos) stage = entry.path();
+  }
+  ASSERT_FALSE(stage.empty());
+  std::ifstream in(stage / "stage.json");
+  std::string spec((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const auto at = spec.find("+fp-");
+  ASSERT_NE(at, std::string::npos) << spec;
+  spec.insert(at + 4, "x86-64-sse2-elsewhere-");
+  std::ofstream(stage / "stage.json") << spec;
+  fs::remove(stage / "manifest.json");
+  const auto worker = gsx({"worker", "--stage", stage.string()});
+  EXPECT_EQ(worker.exit_code, 1) << worker.output;
+  EXPECT_NE(worker.output.find("would not give the same bits"), std::string::npos) << worker.output;
+  EXPECT_FALSE(fs::exists(stage / "manifest.json"));
+}
+
 TEST_F(Executor, InvalidExperimentWritesNothing) {
   const fs::path bad = root_ / "bad.json";
   std::ofstream(bad) << R"({"name": "x", "base": {"particles": {}}})";
