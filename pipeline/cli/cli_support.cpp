@@ -1,8 +1,12 @@
 #include "cli/cli_support.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <string_view>
 
 #include "cli/commands.hpp"
 
@@ -12,6 +16,32 @@ namespace {
 std::string& command_line_storage() {
   static std::string text;
   return text;
+}
+
+LogVerbosity& verbosity_storage() {
+  static LogVerbosity verbosity = LogVerbosity::from_environment;
+  return verbosity;
+}
+
+spdlog::level::level_enum chosen_level() {
+  switch (verbosity_storage()) {
+    case LogVerbosity::verbose:
+      return spdlog::level::debug;
+    case LogVerbosity::quiet:
+      return spdlog::level::warn;
+    case LogVerbosity::from_environment:
+      break;
+  }
+  const char* named = std::getenv("SPDLOG_LEVEL");
+  if (named == nullptr || *named == '\0') return spdlog::level::info;
+  const auto level = spdlog::level::from_str(named);  // "off" for a name it does not know
+  if (level == spdlog::level::off && std::string_view(named) != "off") {
+    throw UserError(fmt::format("SPDLOG_LEVEL=\"{}\" is not a level: trace, debug, info, warn, "
+                                "error, critical or off",
+                                named),
+                    kUsage);
+  }
+  return level;
 }
 
 }  // namespace
@@ -37,7 +67,13 @@ void set_up_logging(const std::filesystem::path& log_file) {
   auto logger = std::make_shared<spdlog::logger>("gsx", sinks.begin(), sinks.end());
   logger->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%^%l%$] %v");
   logger->flush_on(spdlog::level::info);
+  logger->set_level(chosen_level());
   spdlog::set_default_logger(logger);
+}
+
+void set_log_verbosity(LogVerbosity verbosity) {
+  verbosity_storage() = verbosity;
+  spdlog::set_level(chosen_level());
 }
 
 void remember_command_line(int argc, char** argv) {

@@ -17,6 +17,8 @@ enum ExitCode : int {
   kUsage = 2,     // bad command line
   kBadInput = 3,  // invalid experiment, scene or data file
   kLocked = 4,    // workdir owned by another gsx process
+  kEnvironment =
+      5,  // the machine refused: disk full, read-only, permission, a file for a directory
   kInterrupted = 130,
 };
 

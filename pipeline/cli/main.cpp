@@ -1,10 +1,8 @@
 // The `gsx` command line: one executable, one subcommand per verb (see cli/commands.hpp).
 #include <CLI/CLI.hpp>
-#include <exception>
-#include <iostream>
 
-#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/parse_and_run.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gsx: computational experiments on sheared granular layers"};
@@ -22,17 +20,5 @@ int main(int argc, char** argv) {
   gsx::cli::add_worker_command(app, exit_code);
   gsx::cli::add_simulate_command(app, exit_code);
   gsx::cli::add_network_command(app, exit_code);
-  gsx::cli::remember_command_line(argc, argv);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const gsx::cli::UserError& e) {
-    std::cerr << "gsx: error: " << e.what() << "\n";
-    return e.exit_code();
-  } catch (const std::exception& e) {
-    std::cerr << "gsx: internal error: " << e.what() << "\n";
-    return gsx::cli::kFailure;
-  }
-  return exit_code;
+  return gsx::cli::parse_and_run(app, argc, argv, exit_code);
 }

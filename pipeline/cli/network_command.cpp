@@ -91,7 +91,12 @@ void add_network_command(CLI::App& app, int& exit_code) {
   snapshot->excludes(contacts);
   auto* particles = command->add_option("--particles", args->particles,
                                         "CSV with header id[,plate]: the particles (nodes)");
-  auto* nodes = command->add_option("--nodes", args->nodes, "Number of particles, ids 0..N-1");
+  // At most as many as an experiment's particles.count: a wrong N is refused here rather than
+  // by an allocation of hundreds of GB.
+  auto* nodes =
+      command
+          ->add_option("--nodes", args->nodes, "Number of particles, ids 0..N-1 (1 to 100000000)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
   particles->excludes(nodes);
   nodes->excludes(particles);
   particles->excludes(snapshot);

@@ -76,9 +76,10 @@ void add_query_command(CLI::App& app, int& exit_code) {
     const std::string text = options->file.empty() ? options->sql : read_sql_file(options->file);
     const exec::Workdir workdir{options->workdir};
     try {
-      auto store = store::ResultsStore::open_read_only(workdir.database());
+      auto store =
+          store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir));
       store.database().execute("PRAGMA query_only = ON");
-      auto statement = store.database().prepare(text);
+      auto statement = store.database().prepare_one_read_only(text);
       bind_parameters(statement, options->parameters);
       const QueryResult result = collect_rows(statement);
       fmt::print("{}", options->format == "csv"    ? format_csv(result)

@@ -40,7 +40,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
   command->callback([options, &exit_code] {
     const exec::Workdir workdir{options->workdir};
     try {
-      auto store = store::ResultsStore::open_read_only(workdir.database());
+      auto store =
+          store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir));
       std::string name = options->experiment;
       if (name.empty()) {
         auto newest = store.database().prepare(

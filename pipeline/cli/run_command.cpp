@@ -1,5 +1,6 @@
 // `gsx run [EXPERIMENT.json]`: run or resume an experiment in a workdir.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -11,9 +12,39 @@
 #include "exec/plan_explanation.hpp"
 #include "exec/run_experiment.hpp"
 #include "exec/slurm_executor.hpp"
+#include "exec/slurm_job_record.hpp"
 #include "stages/physics_version.hpp"
 
 namespace gsx::cli {
+namespace {
+
+// Stages of this workdir still queued or running as SLURM jobs would run twice if the local
+// executor started them too. Where no scheduler answers (a laptop after an rsync), none is.
+void refuse_if_queued_on_slurm(const exec::Workdir& workdir) {
+  const auto recorded = exec::unfinished_slurm_jobs(workdir.stages());
+  if (recorded.empty()) return;
+  std::map<std::string, std::string> states;
+  try {
+    states = exec::SlurmScheduler().job_states();
+  } catch (const exec::SchedulerUnavailable&) {
+    return;
+  }
+  std::vector<std::string> live;
+  for (const auto& [key, record] : recorded) {
+    const auto state = states.find(record.job_id);
+    if (state != states.end() && exec::slurm_state_is_live(state->second)) {
+      live.push_back(record.job_id);
+    }
+  }
+  if (live.empty()) return;
+  throw UserError(
+      fmt::format("{} stage(s) of {} are queued or running on SLURM (jobs {}): run "
+                  "with --executor slurm, or gsx cancel -w {} first",
+                  live.size(), workdir.root.string(), fmt::join(live, " "), workdir.root.string()),
+      kLocked);
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {
   auto* command = app.add_subcommand(
@@ -87,6 +118,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       executor = std::make_unique<exec::SlurmExecutor>(experiment.slurm, worker);
       run_options.follow = options->follow;
     } else {
+      refuse_if_queued_on_slurm(workdir);
       executor = std::make_unique<exec::LocalExecutor>(options->jobs, worker);
     }
     exec::RunSummary summary;

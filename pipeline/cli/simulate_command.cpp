@@ -9,6 +9,7 @@
 #include "layer/layer_simulation.hpp"
 #include "layer/shear_run.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_checks.hpp"
 #include "scene/scene_run.hpp"
 #include "util/atomic_file.hpp"
 #include "util/json_input.hpp"
@@ -115,9 +116,14 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     }
     scene::SceneRunSummary summary;
     try {
-      summary = scene::run_explicit_scene(scene, *out_dir, *threads);
+      summary = scene::run_explicit_scene(scene, *scene_file, *out_dir, *threads);
+    } catch (const scene::InvalidScene& e) {
+      throw UserError(e.what(), kBadInput);
     } catch (const dem::ConfigError& e) {
       throw UserError(*scene_file + ": " + e.what(), kBadInput);
+    } catch (const scene::SceneRunDiverged& e) {
+      throw UserError(*scene_file + ": the run stopped: " + e.what() + "; nothing was written",
+                      kFailure);
     }
     fmt::print(
         "{}: {} steps on {} thread(s), {} outputs, {} neighbour builds, {:.1f} ns per "

@@ -53,7 +53,8 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
   std::optional<store::ResultsStore> store;
   std::unordered_map<std::string, store::StageRecord> records;
   if (std::filesystem::exists(workdir.database())) {
-    store.emplace(store::ResultsStore::open_read_only(workdir.database()));
+    store.emplace(
+        store::ResultsStore::open_read_only(workdir.database(), !workdir_in_use(workdir)));
     records = store->stage_records();
   }
   std::vector<StageExplanation> explanation;

@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace gsx::exec {
 
@@ -14,10 +17,37 @@ double eta_seconds(double fraction, double elapsed) {
 }
 
 std::string format_duration(double seconds) {
-  if (seconds < 0) return "?";
+  if (!(seconds >= 0)) return "?";
+  constexpr double kLongest = 999.0 * 3600.0;
+  if (seconds > kLongest) return ">999 h";
   const auto s = static_cast<long>(std::lround(seconds));
   if (s >= 3600) return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
   return fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+std::string fit_to_width(const std::string& text, std::size_t columns) {
+  const auto is_continuation = [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+  };
+  std::size_t characters = 0;
+  for (const char c : text) characters += is_continuation(c) ? 0 : 1;
+  if (characters <= columns) return text;
+  const std::size_t keep = columns > 3 ? columns - 3 : 0;
+  std::size_t end = 0;
+  for (std::size_t kept = 0; end < text.size(); ++end) {
+    if (!is_continuation(text[end]) && kept++ == keep) break;
+  }
+  return text.substr(0, end) + std::string("...").substr(0, columns - keep);
+}
+
+std::size_t terminal_columns() {
+  struct winsize size {};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+  if (const char* columns = std::getenv("COLUMNS")) {
+    const long parsed = std::strtol(columns, nullptr, 10);
+    if (parsed > 0 && parsed < 10000) return static_cast<std::size_t>(parsed);
+  }
+  return 80;
 }
 
 ProgressDisplay::ProgressDisplay(bool terminal, std::chrono::seconds log_interval)
@@ -54,8 +84,10 @@ void ProgressDisplay::update(const RunProgress& progress) {
   const int filled = static_cast<int>(fraction * kWidth);
   const std::string bar = std::string(static_cast<std::size_t>(filled), '#') +
                           std::string(static_cast<std::size_t>(kWidth - filled), '.');
-  std::string text = fmt::format("[{}] {}", bar, line(progress));
-  if (text.size() > 200) text = text.substr(0, 197) + "...";
+  // One column short of the width: a line that fills it wraps on some terminals, and \r would
+  // then redraw only its second half.
+  const std::string text =
+      fit_to_width(fmt::format("[{}] {}", bar, line(progress)), terminal_columns() - 1);
   std::fprintf(stderr, "\r\033[K%s", text.c_str());
   std::fflush(stderr);
   drawn_ = true;

@@ -23,7 +23,12 @@ struct RunProgress {
 // Seconds left at the current rate, from a fraction done after `elapsed` seconds; negative when
 // unknown (nothing done yet).
 double eta_seconds(double fraction, double elapsed);
+// "m:ss" or "h:mm:ss"; "?" when unknown, ">999 h" beyond (a rate near zero).
 std::string format_duration(double seconds);
+// `text` cut to `columns` characters (UTF-8 code points), ending in "..." when cut.
+std::string fit_to_width(const std::string& text, std::size_t columns);
+// Columns of the terminal on stderr (TIOCGWINSZ), else $COLUMNS, else 80.
+std::size_t terminal_columns();
 
 class ProgressDisplay {
  public:

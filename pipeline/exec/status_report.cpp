@@ -1,9 +1,6 @@
 #include "exec/status_report.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -18,14 +15,6 @@
 
 namespace gsx::exec {
 namespace {
-
-bool lock_held(const Workdir& workdir) {
-  const int fd = ::open(workdir.lock_file().c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return false;
-  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0;
-  ::close(fd);
-  return held;
-}
 
 void add_progress(const Workdir& workdir, StageStatusLine& line) {
   try {
@@ -76,10 +65,10 @@ class SlurmView {
 }  // namespace
 
 WorkdirStatus read_status(const Workdir& workdir, const std::string& experiment_name) {
-  auto store = store::ResultsStore::open_read_only(workdir.database());
-  auto& db = store.database();
   WorkdirStatus status;
-  status.run_active = lock_held(workdir);
+  status.run_active = workdir_in_use(workdir);
+  auto store = store::ResultsStore::open_read_only(workdir.database(), !status.run_active);
+  auto& db = store.database();
   auto experiment = db.prepare(
       "SELECT experiment_id, name, last_run_at FROM experiments WHERE ?1 = '' OR name = ?1 "
       "ORDER BY last_run_at DESC, experiment_id DESC LIMIT 1");

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "exec/owner_lock.hpp"
+
 namespace gsx::exec {
 
 struct Workdir {
@@ -28,23 +30,21 @@ class WorkdirLocked : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Exclusive ownership of a workdir for the lifetime of the object (an flock on gsx.lock). A lock
-// file left by a process that died is taken over; a live owner makes the constructor throw
+// Exclusive ownership of a workdir for the lifetime of the object (an OwnerLock on gsx.lock). A
+// lock file left by a process that died is taken over; a live owner makes the constructor throw
 // WorkdirLocked naming its PID and host.
 class WorkdirLock {
  public:
   explicit WorkdirLock(const Workdir& workdir);
-  WorkdirLock(const WorkdirLock&) = delete;
-  WorkdirLock& operator=(const WorkdirLock&) = delete;
-  ~WorkdirLock();
   // Set when the lock was taken over from a dead process: "pid 123 on host".
-  const std::optional<std::string>& taken_over_from() const { return taken_over_from_; }
+  const std::optional<std::string>& taken_over_from() const { return lock_.taken_over_from(); }
 
  private:
-  std::filesystem::path path_;
-  int fd_ = -1;
-  std::optional<std::string> taken_over_from_;
+  OwnerLock lock_;
 };
+
+// A gsx run holds the workdir's lock now (the database may change while it is read).
+bool workdir_in_use(const Workdir& workdir);
 
 std::string host_name();
 // Current UTC time as ISO 8601 with milliseconds.

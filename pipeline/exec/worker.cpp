@@ -1,8 +1,6 @@
 #include "exec/worker.hpp"
 
-#include <fcntl.h>
 #include <spdlog/spdlog.h>
-#include <sys/file.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -10,8 +8,10 @@
 #include <chrono>
 #include <csignal>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "exec/child_process.hpp"
+#include "exec/owner_lock.hpp"
 #include "exec/workdir.hpp"
 #include "util/atomic_file.hpp"
 
@@ -51,10 +51,11 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
   sigprocmask(SIG_UNBLOCK, &stop, nullptr);
 
   // One process per stage directory, even if two orchestrators were ever pointed at it.
-  const int lock_fd =
-      ::open((stage_dir / ".worker.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
-    spdlog::error("stage {} is being run by another process", stage_dir.string());
+  std::optional<OwnerLock> lock;
+  try {
+    lock.emplace(stage_dir / ".worker.lock");
+  } catch (const std::runtime_error& error) {
+    spdlog::error("stage {} cannot be run here: {}", stage_dir.string(), error.what());
     return kWorkerFailed;
   }
   const auto wall_start = std::chrono::steady_clock::now();

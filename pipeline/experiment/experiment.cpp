@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "experiment/physics_checks.hpp"
@@ -120,6 +121,21 @@ SlurmSettings slurm_settings(const json& section) {
   return slurm;
 }
 
+// The name is the default workdir's last component (runs/<name>) and part of SLURM job names:
+// one safe path component, so that "/tmp/x", "../../x" or "" cannot put a workdir elsewhere.
+void check_name(const std::string& name, Diagnostics& diagnostics) {
+  const bool safe_characters = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+  });
+  if (name.empty() || name.size() > 100 || !safe_characters || name.front() == '.' ||
+      name.front() == '-') {
+    diagnostics.add("/name", fmt::format("\"{}\" is not a usable name: 1 to 100 letters, digits, "
+                                         "'.', '_' or '-', not starting with '.' or '-' (it names "
+                                         "the workdir runs/<name>)",
+                                         name));
+  }
+}
+
 }  // namespace
 
 std::string base_pointer(const std::string& dotted) {
@@ -164,6 +180,9 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
         canonical_assignments(schema, document["sweep"], "/sweep", true, diagnostics);
   }
   if (canonical.is_object()) check_series_and_protocols(schema, canonical, document, diagnostics);
+  if (canonical.is_object() && canonical["name"].is_string()) {
+    check_name(canonical["name"].get<std::string>(), diagnostics);
+  }
   if (!diagnostics.empty()) throw InvalidExperiment(source, std::move(diagnostics));
 
   Experiment experiment;

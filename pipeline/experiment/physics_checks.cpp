@@ -7,12 +7,20 @@
 #include <gsx/dem/quasi_static.hpp>
 #include <gsx/dem/timestep.hpp>
 #include <numbers>
+#include <utility>
 
 namespace gsx::experiment {
 namespace {
 
 // Densest random packing of spheres; a box asked to hold more solid than this cannot be packed.
 constexpr double kMaxSolidFraction = 0.64;
+// The neighbour grid has about one cell per largest diameter cubed in the box; past this many its
+// memory alone (tens of bytes a cell) outgrows any node, and nothing so sparse is a layer.
+constexpr double kMaxGridCells = 1e8;
+// Hertz's law (eqs. 3-4) is for overlaps small against the radius.
+constexpr double kMaxOverlapFraction = 0.25;
+// Steps of the shear alone: about 100 times those of the paper's full-size runs (~1e8 per mm).
+constexpr double kMaxShearSteps = 1e11;
 
 std::string where(const RunSpec& run, const std::string& dotted) {
   const auto it = run.origins.find(dotted);
@@ -47,10 +55,22 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
                            "{:.2f} a random packing reaches; enlarge the box or lower the count{}",
                            run.n_particles, fraction, lx, ly, lz, kMaxSolidFraction, in_run));
   }
-  if (lz < 2.0 * d_max || lx < 2.0 * d_max) {
-    errors.add(where(run, lz < 2.0 * d_max ? "box.lz" : "box.lx"),
-               fmt::format("box must be at least two largest diameters ({:g} m) in x and z{}",
-                           2.0 * d_max, in_run));
+  for (const auto& [axis, length] : {std::pair{"box.lx", lx}, {"box.ly", ly}, {"box.lz", lz}}) {
+    if (length < 2.0 * d_max) {
+      errors.add(where(run, axis),
+                 fmt::format("{:g} m is less than two largest diameters ({:g} m): "
+                             "the box must hold two grains side by side{}",
+                             length, 2.0 * d_max, in_run));
+    }
+  }
+  const double grid_cells = (lx / d_max) * (ly / d_max) * (lz / d_max);
+  if (grid_cells > kMaxGridCells) {
+    errors.add(
+        where(run, "box"),
+        fmt::format("the {:g} x {:g} x {:g} m box is {:.1e} largest grain volumes (more "
+                    "than {:.0e}): its neighbour grid would not fit in memory, and {} "
+                    "grains would fill {:.1e} of it{}",
+                    lx, ly, lz, grid_cells, kMaxGridCells, run.n_particles, fraction, in_run));
   }
 
   gsx::dem::Material material;
@@ -118,6 +138,25 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
           : gsx::dem::LayerLoad{gsx::dem::LoadingProtocol::kConstantPressure, run.confining_stress,
                                 0};
   const double pressure = gsx::dem::applied_stress(load, lx, lz);
+  // Overlap under the confining stress, with about one contact per d^2 of plate carrying
+  // F = sigma d^2: Hertz with R* = d/4 gives delta / R = 2 (3 sigma / (2 E*))^(2/3).
+  const double e_star =
+      material.youngs_modulus / (2.0 * (1.0 - material.poisson_ratio * material.poisson_ratio));
+  const double overlap_fraction = 2.0 * std::pow(1.5 * pressure / e_star, 2.0 / 3.0);
+  if (!(overlap_fraction <= kMaxOverlapFraction)) {
+    errors.add(where(run, run.normal_force ? "loading.normal_force" : "loading.confining_stress"),
+               fmt::format("a confining stress of {:g} Pa would press grains of E* = {:g} Pa into "
+                           "each other by about {:.2g} of their radius; Hertz's law (eqs. 3-4) "
+                           "holds for small overlaps, at most {:g}{}",
+                           pressure, e_star, overlap_fraction, kMaxOverlapFraction, in_run));
+  }
+  const double shear_steps = displacement / velocity / dt;
+  if (!(shear_steps <= kMaxShearSteps)) {
+    errors.add(where(run, "timestep"),
+               fmt::format("the shear alone would take {:.1e} steps of {:g} s (more than {:.0e}; "
+                           "the paper's full-size runs take about 1e8 per mm){}",
+                           shear_steps, dt, kMaxShearSteps, in_run));
+  }
   const double d_mean = 0.5 * (d_min + d_max);
   const double inertial =
       gsx::dem::inertial_number(velocity / ly, d_mean, pressure, material.density);

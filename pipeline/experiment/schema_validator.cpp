@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "experiment/units.hpp"
 #include "util/did_you_mean.hpp"
@@ -147,9 +148,23 @@ json SchemaValidator::canonicalize(const json& schema_in, const json& value,
     return nullptr;
   }
   if (value.is_number()) {
+    const std::size_t problems_before = diagnostics.items().size();
     check_range(schema, value.get<double>(), "", path, diagnostics);
+    if (diagnostics.items().size() > problems_before) return nullptr;
     if (has_type(value, "integer") && schema.value("type", json()) == "integer") {
-      return static_cast<std::int64_t>(value.get<double>());
+      // 2^63 is exactly representable as a double; anything from it up would wrap (a seed of
+      // 1e19 stored as -2^63, and every seed past 2^63 the same packing).
+      constexpr double kTwoTo63 = 9223372036854775808.0;
+      const double x = value.get<double>();
+      if (x >= kTwoTo63 || x < -kTwoTo63 ||
+          (value.is_number_unsigned() &&
+           value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))) {
+        diagnostics.add(path, fmt::format("{} does not fit a 64-bit integer (at most {})",
+                                          value.dump(), INT64_MAX));
+        return nullptr;
+      }
+      return value.is_number_float() ? json(static_cast<std::int64_t>(x))
+                                     : json(value.get<std::int64_t>());
     }
     return value;
   }

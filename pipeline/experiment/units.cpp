@@ -6,6 +6,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 
 namespace gsx::experiment {
 namespace {
@@ -17,7 +18,7 @@ struct UnitSpelling {
 };
 
 // "µ" is the micro sign (U+00B5), "μ" the Greek letter mu (U+03BC): keyboards give either.
-constexpr std::array<UnitSpelling, 37> kSpellings{{
+constexpr std::array<UnitSpelling, 40> kSpellings{{
     {"m", "m", 1.0},           {"cm", "m", 1e-2},         {"mm", "m", 1e-3},
     {"um", "m", 1e-6},         {"µm", "m", 1e-6},         {"nm", "m", 1e-9},
     {"Pa", "Pa", 1.0},         {"kPa", "Pa", 1e3},        {"MPa", "Pa", 1e6},
@@ -30,7 +31,8 @@ constexpr std::array<UnitSpelling, 37> kSpellings{{
     {"kg", "kg", 1.0},         {"g", "kg", 1e-3},         {"N/m", "N/m", 1.0},
     {"kN/m", "N/m", 1e3},      {"mg", "kg", 1e-6},        {"μm", "m", 1e-6},
     {"μm/s", "m/s", 1e-6},     {"μs", "s", 1e-6},         {"min", "s", 60.0},
-    {"h", "s", 3600.0},
+    {"h", "s", 3600.0},        {"m/s^2", "m/s^2", 1.0},   {"m/s2", "m/s^2", 1.0},
+    {"m/s²", "m/s^2", 1.0},
 }};
 
 std::string_view trim(std::string_view s) {
@@ -61,10 +63,16 @@ std::optional<double> parse_quantity(std::string_view text, std::string_view si_
     return std::nullopt;
   }
   const std::string_view unit = trim(std::string_view(end, trimmed.data() + trimmed.size()));
-  if (unit.empty()) return number;
+  // from_chars reads "inf" and "nan", and a large number times its unit's factor can overflow.
+  const auto finite = [&](double value) -> std::optional<double> {
+    if (std::isfinite(value)) return value;
+    reason = fmt::format("\"{}\" is not a finite number", text);
+    return std::nullopt;
+  };
+  if (unit.empty()) return finite(number);
   for (const auto& spelling : kSpellings) {
     if (spelling.text == unit) {
-      if (spelling.si_unit == si_unit) return number * spelling.factor;
+      if (spelling.si_unit == si_unit) return finite(number * spelling.factor);
       reason = fmt::format("unit \"{}\" is a {} but this value is in {}; use one of: {}", unit,
                            spelling.si_unit, si_unit, fmt::join(accepted_units(si_unit), ", "));
       return std::nullopt;

@@ -96,7 +96,7 @@ bool is_layer_scene(const json& document) {
 LayerScene parse_layer_scene(const json& document, const std::string& source) {
   Diagnostics diagnostics;
   const json layer = without_other_formats(document, diagnostics);
-  const json as_experiment{{"name", "layer scene"}, {"base", layer}};
+  const json as_experiment{{"name", "layer_scene"}, {"base", layer}};
   experiment::Experiment e;
   try {
     e = experiment::parse_experiment(as_experiment.dump(), source);

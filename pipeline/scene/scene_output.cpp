@@ -1,10 +1,11 @@
 #include "scene/scene_output.hpp"
 
+#include <cerrno>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "util/atomic_file.hpp"
+#include "util/environment_error.hpp"
 
 namespace gsx::scene {
 namespace {
@@ -18,16 +19,17 @@ std::filesystem::path temporary(const std::filesystem::path& dir, const char* na
 
 std::FILE* open_for_writing(const std::filesystem::path& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + path.string());
+  if (!f) throw util::EnvironmentError("cannot write", path, errno);
   return f;
 }
 
 // publish_file() fsyncs before renaming.
 void close_checked(std::FILE*& f, const std::filesystem::path& path) {
   const bool ok = std::fflush(f) == 0 && std::ferror(f) == 0;
+  const int error = errno;
   const bool closed = std::fclose(f) == 0;
   f = nullptr;
-  if (!ok || !closed) throw std::runtime_error("cannot write " + path.string());
+  if (!ok || !closed) throw util::EnvironmentError("cannot write", path, ok ? errno : error);
 }
 
 }  // namespace

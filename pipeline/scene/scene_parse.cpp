@@ -1,5 +1,7 @@
 // The explicit scene format (docs/simulate.md): materials, pairs, particles, walls, box,
 // gravity, timestep, duration, output, skin. (A sheared-layer scene is another format: layer/.)
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -256,6 +258,21 @@ struct Parser {
             scene.box->hi[ax] - scene.box->lo[ax] <= 2 * (2 * r_max + skin)) {
           in.problem(child("/box/periodic", a),
                      "a periodic axis must be longer than 2 x (largest diameter + skin)");
+        }
+      }
+      // Along a periodic axis a position outside the box is wrapped into it; along the others
+      // the engine has no image to put it in.
+      for (std::size_t k = 0; k < scene.particles.size(); ++k) {
+        for (int a = 0; a < 3; ++a) {
+          const double x = scene.particles[k].position[a];
+          if (scene.box->periodic[static_cast<std::size_t>(a)] ||
+              (x >= scene.box->lo[a] && x <= scene.box->hi[a])) {
+            continue;
+          }
+          in.problem(child(child("/particles", k), "position"),
+                     fmt::format("{:g} m is outside the box along {} ({:g} to {:g} m), which is "
+                                 "not periodic",
+                                 x, "xyz"[a], scene.box->lo[a], scene.box->hi[a]));
         }
       }
     }

@@ -2,13 +2,23 @@
 
 #include <chrono>
 
+#include "scene/scene_checks.hpp"
 #include "scene/scene_output.hpp"
 
 namespace gsx::scene {
+namespace {
 
-SceneRunSummary run_explicit_scene(const Scene& scene, const std::filesystem::path& directory,
-                                   int threads) {
+constexpr std::uint64_t kSoundnessCheckInterval = 16;
+
+}  // namespace
+
+SceneRunSummary run_explicit_scene(const Scene& scene, const std::string& source,
+                                   const std::filesystem::path& directory, int threads) {
   dem::World world = build_world(scene, threads);
+  Diagnostics problems;
+  check_start_overlaps(world, problems);
+  if (!problems.empty()) throw InvalidScene(source, problems);
+  check_state_sound(world);
   std::filesystem::create_directories(directory);
   SceneOutput output(directory);
   SceneRunSummary summary;
@@ -20,7 +30,11 @@ SceneRunSummary run_explicit_scene(const Scene& scene, const std::filesystem::pa
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t s = 1; s <= summary.steps; ++s) {
     world.step();
-    if ((every > 0 && s % every == 0) || s == summary.steps) {
+    // Every few steps (a pass over the particles, against a step's pass over their contacts),
+    // and before anything is written.
+    const bool output_now = (every > 0 && s % every == 0) || s == summary.steps;
+    if (output_now || s % kSoundnessCheckInterval == 0) check_state_sound(world);
+    if (output_now) {
       output.write(world);
       ++summary.outputs;
     }

@@ -3,6 +3,7 @@
 // and last step), written into a directory.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "scene/scene.hpp"
 
@@ -19,7 +20,9 @@ struct SceneRunSummary {
 
 // Runs `scene` and writes DIR/particles.csv and DIR/contacts.csv (created as temporaries,
 // renamed at the end; an interrupted run leaves no partial file under the final names).
-SceneRunSummary run_explicit_scene(const Scene& scene, const std::filesystem::path& directory,
-                                   int threads);
+// Throws InvalidScene (naming `source`) for starting overlaps too deep, before writing anything,
+// and SceneRunDiverged when the state stops being sound (scene/scene_checks.hpp).
+SceneRunSummary run_explicit_scene(const Scene& scene, const std::string& source,
+                                   const std::filesystem::path& directory, int threads);
 
 }  // namespace gsx::scene

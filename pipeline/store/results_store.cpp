@@ -1,9 +1,11 @@
 #include "store/results_store.hpp"
 
+#include <spdlog/spdlog.h>
 #include <sys/vfs.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <set>
 
@@ -62,9 +64,46 @@ std::optional<std::string> optional_text(Statement& s, int column) {
   return s.column_text(column);
 }
 
+// What SQLite's quick_check finds wrong with an existing database ("ok" when nothing), or why
+// it cannot even be read as one ("file is not a database").
+std::string quick_check(const std::filesystem::path& path) {
+  try {
+    Database db(path, Database::Mode::read_write_create);
+    Statement check = db.prepare("PRAGMA quick_check(5)");
+    std::string found;
+    while (check.step()) found += (found.empty() ? "" : "; ") + check.column_text(0);
+    return found;
+  } catch (const SqliteError& error) {
+    return error.what();
+  }
+}
+
+// A damaged database is kept beside the workdir's new one, with its journal files, for a
+// post-mortem; the stage directories (manifests and artifacts) hold every result it held.
+void set_aside_damaged(const std::filesystem::path& path, const std::string& found) {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  const std::filesystem::path kept = path.string() + ".damaged-" + stamp;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+    const std::filesystem::path file = path.string() + suffix;
+    if (std::filesystem::exists(file)) std::filesystem::rename(file, kept.string() + suffix);
+  }
+  spdlog::warn(
+      "the results database {} is damaged (quick_check: {}); kept as {}, and rebuilt "
+      "from the stage directories",
+      path.string(), found, kept.string());
+}
+
 }  // namespace
 
 ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& path) {
+  if (std::filesystem::exists(path)) {
+    const std::string found = quick_check(path);
+    if (found != "ok") set_aside_damaged(path, found);
+  }
   Database db(path, Database::Mode::read_write_create);
   if (on_network_filesystem(path.parent_path())) {
     db.execute("PRAGMA journal_mode = DELETE");
@@ -78,11 +117,11 @@ ResultsStore ResultsStore::open_for_writing(const std::filesystem::path& path) {
   return ResultsStore(std::move(db));
 }
 
-ResultsStore ResultsStore::open_read_only(const std::filesystem::path& path) {
+ResultsStore ResultsStore::open_read_only(const std::filesystem::path& path, bool unchanging) {
   if (!std::filesystem::exists(path)) {
     throw SqliteError("no results database at " + path.string());
   }
-  Database db(path, Database::Mode::read_only);
+  Database db(path, unchanging ? Database::Mode::read_only_unchanging : Database::Mode::read_only);
   if (db.user_version() > current_schema_version()) {
     throw SqliteError("the database at " + path.string() + " is newer than this gsx");
   }

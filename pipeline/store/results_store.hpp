@@ -46,7 +46,9 @@ class ResultsStore {
  public:
   // Creates the file if needed, applies migrations, WAL (rollback journal on network filesystems).
   static ResultsStore open_for_writing(const std::filesystem::path& path);
-  static ResultsStore open_read_only(const std::filesystem::path& path);
+  // `unchanging`: no gsx run owns the workdir (exec::workdir_in_use), so the file is read as
+  // immutable: nothing is created beside it and read-only media work.
+  static ResultsStore open_read_only(const std::filesystem::path& path, bool unchanging = false);
 
   Database& database() { return db_; }
 

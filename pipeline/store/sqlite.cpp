@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <utility>
 
 namespace gsx::store {
@@ -12,12 +13,30 @@ void check(sqlite3* db, int rc, std::string_view what) {
   throw SqliteError(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
 }
 
+// "file:" URI of a path with ?immutable=1 (RFC 3986 percent-encoding of what a URI reserves).
+std::string immutable_uri(const std::filesystem::path& path) {
+  std::string uri = "file:";
+  for (const unsigned char c : std::filesystem::absolute(path).string()) {
+    if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') {
+      uri += static_cast<char>(c);
+    } else {
+      constexpr char kHex[] = "0123456789ABCDEF";
+      uri += '%';
+      uri += kHex[c >> 4];
+      uri += kHex[c & 15];
+    }
+  }
+  return uri + "?immutable=1";
+}
+
 }  // namespace
 
 Database::Database(const std::filesystem::path& path, Mode mode) {
-  const int flags =
-      mode == Mode::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  const int flags = mode == Mode::read_write_create ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                    : mode == Mode::read_only       ? SQLITE_OPEN_READONLY
+                                                    : SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+  const std::string name = mode == Mode::read_only_unchanging ? immutable_uri(path) : path.string();
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
@@ -47,6 +66,31 @@ void Database::execute(std::string_view sql) {
 
 Statement Database::prepare(std::string_view sql) {
   return Statement(db_, sql);
+}
+
+Statement Database::prepare_one_read_only(std::string_view sql) {
+  sqlite3_stmt* first = nullptr;
+  const char* tail = nullptr;
+  check(db_, sqlite3_prepare_v2(db_, sql.data(), static_cast<int>(sql.size()), &first, &tail),
+        "cannot prepare SQL");
+  if (first == nullptr) throw SqliteError("empty SQL statement");
+  const bool read_only = sqlite3_stmt_readonly(first) != 0;
+  sqlite3_finalize(first);
+  const std::string_view rest(tail, static_cast<std::size_t>(sql.data() + sql.size() - tail));
+  sqlite3_stmt* second = nullptr;
+  const int rc =
+      sqlite3_prepare_v2(db_, rest.data(), static_cast<int>(rest.size()), &second, nullptr);
+  sqlite3_finalize(second);
+  if (rc != SQLITE_OK || second != nullptr) {
+    throw SqliteError("one statement at a time: more SQL follows the first (\"" +
+                      std::string(rest.substr(rest.find_first_not_of(" \t\r\n"), 40)) + "\")");
+  }
+  if (!read_only) {
+    throw SqliteError(
+        "only statements that read are run (SELECT, WITH ... SELECT, EXPLAIN, reading PRAGMAs); "
+        "this one would write");
+  }
+  return Statement(db_, sql.substr(0, static_cast<std::size_t>(tail - sql.data())));
 }
 
 std::int64_t Database::last_insert_rowid() const {

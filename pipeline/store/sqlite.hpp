@@ -23,7 +23,9 @@ class Statement;
 
 class Database {
  public:
-  enum class Mode { read_only, read_write_create };
+  // read_only_unchanging: nobody writes the file while it is open (no gsx run owns the workdir),
+  // so SQLite may read it as immutable: no -wal or -shm is created, read-only media work.
+  enum class Mode { read_only, read_only_unchanging, read_write_create };
   Database(const std::filesystem::path& path, Mode mode);
   Database(Database&& other) noexcept;
   Database& operator=(Database&&) = delete;
@@ -32,6 +34,8 @@ class Database {
 
   void execute(std::string_view sql);  // one or more statements without results
   Statement prepare(std::string_view sql);
+  // A statement given by a user: exactly one (throws if more SQL follows the first), read-only.
+  Statement prepare_one_read_only(std::string_view sql);
   std::int64_t last_insert_rowid() const;
   int user_version();
   sqlite3* handle() const { return db_; }

@@ -4,17 +4,28 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "util/environment_error.hpp"
+
 namespace gsx::util {
 namespace {
 
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& path) {
-  throw std::runtime_error(what + " " + path.string() + ": " + std::strerror(errno));
+  throw EnvironmentError(what, path, errno);
+}
+
+// As fail(), after removing the temporary file a failed write leaves (a full disk would
+// otherwise leave a .tmp.* file behind).
+[[noreturn]] void fail_and_remove(const std::string& what, const std::filesystem::path& temporary,
+                                  int fd) {
+  const int error = errno;
+  ::close(fd);
+  ::unlink(temporary.c_str());
+  throw EnvironmentError(what, temporary, error);
 }
 
 void fsync_path(const std::filesystem::path& path, int flags) {
@@ -47,17 +58,21 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      ::close(fd);
-      fail("cannot write", temporary);
+      fail_and_remove("cannot write", temporary, fd);
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("cannot fsync", temporary);
+  if (::fsync(fd) != 0) fail_and_remove("cannot fsync", temporary, fd);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw EnvironmentError("cannot write", temporary, error);
   }
-  ::close(fd);
-  if (::rename(temporary.c_str(), path.c_str()) != 0) fail("cannot rename onto", path);
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw EnvironmentError("cannot rename onto", path, error);
+  }
   fsync_directory(path.parent_path());
 }
 

@@ -21,8 +21,19 @@ target_compile_definitions(test_pipeline_engine_run PRIVATE GSX_BINARY="$<TARGET
 add_dependencies(test_pipeline_engine_run gsx)
 gtest_discover_tests(test_pipeline_engine_run PROPERTIES LABELS integration)
 
+add_executable(test_pipeline_hostile_input hostile_input_test.cpp gsx_process.cpp)
+target_link_libraries(test_pipeline_hostile_input PRIVATE gsx_pipeline GTest::gtest_main
+                      gsx_compiler_policy)
+target_compile_definitions(test_pipeline_hostile_input PRIVATE GSX_BINARY="$<TARGET_FILE:gsx>"
+  GSX_BAD_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes"
+  GSX_SCENES_DIR="${PROJECT_SOURCE_DIR}/experiments/scenes"
+  GSX_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
+add_dependencies(test_pipeline_hostile_input gsx)
+gtest_discover_tests(test_pipeline_hostile_input PROPERTIES LABELS integration)
+
 # Against a real SLURM (scripts/slurm-local.sh): one test at a time, the cluster is shared. The
-# time-limit and quickstart tests take minutes: "slow", left out of the sanitizer run.
+# time-limit and quickstart tests take minutes: "slow", left out of the sanitizer run. (One label
+# each: a list such as "integration;slurm" does not survive gtest_discover_tests' PROPERTIES.)
 add_executable(test_pipeline_slurm slurm_test.cpp gsx_process.cpp)
 target_link_libraries(test_pipeline_slurm PRIVATE gsx_pipeline GTest::gtest_main
                       gsx_compiler_policy)
@@ -30,7 +41,7 @@ target_compile_definitions(test_pipeline_slurm PRIVATE
   GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>" GSX_BINARY="$<TARGET_FILE:gsx>")
 add_dependencies(test_pipeline_slurm gsx_synthetic gsx)
 gtest_discover_tests(test_pipeline_slurm TEST_FILTER "-*TimeLimit*:*Quickstart*"
-                     PROPERTIES LABELS "integration;slurm" RESOURCE_LOCK slurm)
+                     PROPERTIES LABELS slurm RESOURCE_LOCK slurm)
 gtest_discover_tests(test_pipeline_slurm TEST_FILTER "*TimeLimit*:*Quickstart*"
-                     PROPERTIES LABELS "integration;slurm;slow" RESOURCE_LOCK slurm
+                     PROPERTIES LABELS slow RESOURCE_LOCK slurm
                      TIMEOUT 900)

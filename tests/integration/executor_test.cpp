@@ -75,6 +75,11 @@ TEST_F(Executor, RunsAllStagesOnceAndResumeRunsNothing) {
             150);
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM provenance"), 26);
   EXPECT_TRUE(fs::exists(w / "figures" / "summary.svg"));
+  for (const auto& entry : fs::recursive_directory_iterator(w)) {  // no lock or temporary left
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name != "gsx.lock" && name != ".worker.lock" && !name.starts_with(".tmp."))
+        << entry.path();
+  }
   const std::string results = dump_results(db);
   const auto again = run(w);
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -144,6 +149,32 @@ TEST_F(Executor, DamagedArtifactIsRecomputedToTheSameBytes) {
   EXPECT_NE(again.output.find("does not match its SHA-256; recomputing"), std::string::npos);
   EXPECT_NE(again.output.find("1 recomputed"), std::string::npos);
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
+}
+
+TEST_F(Executor, ADamagedDatabaseIsSetAsideAndRebuiltFromTheStages) {
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  const fs::path db = w / "gsx.sqlite";
+  const std::string results = dump_results(db);
+  {  // one 4 KiB page in the middle of the file overwritten, as a bad sector or a stray write
+    std::fstream file(db, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(fs::file_size(db) / 2 / 4096 * 4096));
+    const std::string garbage(4096, '\x55');
+    file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  const auto again = run(w);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("is damaged (quick_check:"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("rebuilt from the stage directories"), std::string::npos);
+  int kept = 0;
+  for (const auto& entry : fs::directory_iterator(w)) {
+    kept += entry.path().filename().string().starts_with("gsx.sqlite.damaged-") ? 1 : 0;
+  }
+  EXPECT_EQ(kept, 1);
+  EXPECT_EQ(dump_results(db), results);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 26);
+  const auto quiet = run(w);
+  EXPECT_EQ(quiet.output.find("is damaged"), std::string::npos) << quiet.output;
 }
 
 TEST_F(Executor, SecondRunOnALockedWorkdirRefuses) {
@@ -248,7 +279,22 @@ TEST_F(Executor, QueryIsReadOnlyAndFormats) {
   EXPECT_NE(json.output.find("\"n\": 3"), std::string::npos) << json.output;
   const auto write = gsx({"query", "--workdir", w.string(), "DELETE FROM runs"});
   EXPECT_EQ(write.exit_code, 3);
-  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM runs"), 3);
+  EXPECT_NE(write.output.find("this one would write"), std::string::npos) << write.output;
+  // A refused statement creates nothing: it is never run.
+  const fs::path copy = root_ / "copy.sqlite";
+  const auto vacuum =
+      gsx({"query", "--workdir", w.string(), "VACUUM INTO '" + copy.string() + "'"});
+  EXPECT_EQ(vacuum.exit_code, 3) << vacuum.output;
+  EXPECT_FALSE(fs::exists(copy));
+  const auto two = gsx({"query", "--workdir", w.string(), "SELECT 1; SELECT 2"});
+  EXPECT_EQ(two.exit_code, 3) << two.output;
+  EXPECT_NE(two.output.find("one statement at a time"), std::string::npos) << two.output;
+  EXPECT_EQ(gsx({"query", "--workdir", w.string(), "SELECT 1; -- a comment"}).exit_code, 0);
+  // Reading leaves nothing beside the database (no -wal, no -shm), so read-only media work.
+  ASSERT_EQ(gsx({"status", "--workdir", w.string()}).exit_code, 0);
+  EXPECT_FALSE(fs::exists(w / "gsx.sqlite-wal"));
+  EXPECT_FALSE(fs::exists(w / "gsx.sqlite-shm"));
+  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM runs"), 3);  // nothing deleted
 }
 
 }  // namespace

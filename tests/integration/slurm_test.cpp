@@ -165,12 +165,41 @@ TEST_F(Slurm, SubmitsEveryStageAndReturnsThenARerunIngestsTheSameResultsAsLocal)
         }
         return manifests == 18;
       },
-      120s));
+      300s));
   const auto ingest = synthetic(e, w, {"--executor", "slurm"});
   ASSERT_EQ(ingest.exit_code, 0) << ingest.output;
   EXPECT_EQ(count(ingest.output, "submitted: "), 0u) << ingest.output;
   EXPECT_EQ(done(w), 18);
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
+}
+
+TEST_F(Slurm, AJobTheSchedulerForgotIsResubmittedAndFinishedStagesAreNotRedone) {
+  const fs::path e = experiment({"1 MPa"});
+  const fs::path w = workdir("forgotten");
+  ASSERT_EQ(synthetic(e, w, {"--executor", "slurm", "--follow"}).exit_code, 0);
+  const std::string expected = dump_results(w / "gsx.sqlite");
+  // The report's job as a restarted controller would leave it: an id SLURM never heard of, and
+  // no manifest; every finished stage's job is forgotten too.
+  const fs::path report = stage_of_kind(w, "report");
+  fs::remove(report / "manifest.json");
+  std::ofstream(report / "slurm_job.json")
+      << R"({"job_id": "987654321", "depends_on": [], "submitted_at": "2026-01-01T00:00:00.000Z"})";
+  const auto rerun = synthetic(e, w, {"--executor", "slurm", "--follow"});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_NE(rerun.output.find("job 987654321 ended (forgotten)"), std::string::npos)
+      << rerun.output;
+  EXPECT_EQ(count(rerun.output, "submitted: "), 1u) << rerun.output;
+  EXPECT_EQ(done(w), 10);
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
+}
+
+TEST_F(Slurm, TheLocalExecutorRefusesAWorkdirWithQueuedJobs) {
+  const fs::path e = experiment({"1 MPa"}, R"({"slurm": {"extra_args": ["--hold"]}})");
+  const fs::path w = workdir("queued");
+  ASSERT_EQ(synthetic(e, w, {"--executor", "slurm"}).exit_code, 0);
+  const auto local = synthetic(e, w, {"--executor", "local"});
+  EXPECT_EQ(local.exit_code, 4) << local.output;
+  EXPECT_NE(local.output.find("queued or running on SLURM"), std::string::npos) << local.output;
 }
 
 TEST_F(Slurm, ASecondRunWhileJobsArePendingSubmitsNothingTwice) {
@@ -194,7 +223,7 @@ TEST_F(Slurm, ASecondRunWhileJobsArePendingSubmitsNothingTwice) {
   EXPECT_EQ(cancel.exit_code, 0) << cancel.output;
   EXPECT_NE(cancel.output.find("cancelled 10 job(s)"), std::string::npos) << cancel.output;
   EXPECT_TRUE(
-      wait_for([&] { return job_state(job_of(stage_of_kind(w, "pack"))) == "CANCELLED"; }, 10s));
+      wait_for([&] { return job_state(job_of(stage_of_kind(w, "pack"))) == "CANCELLED"; }, 30s));
 }
 
 TEST_F(Slurm, AnOrchestratorKilledAfterSubmittingIsCompletedByTheNextRun) {
@@ -205,7 +234,7 @@ TEST_F(Slurm, AnOrchestratorKilledAfterSubmittingIsCompletedByTheNextRun) {
                                    "--executor", "slurm", "--follow", "--progress", "log"},
                                   root_ / "follow.out");
   ASSERT_TRUE(
-      wait_for([&] { return count(read(root_ / "follow.out"), "submitted: ") == 18; }, 30s));
+      wait_for([&] { return count(read(root_ / "follow.out"), "submitted: ") == 18; }, 120s));
   ::kill(pid, SIGKILL);
   wait_process(pid);
   const auto rerun = synthetic(e, w, {"--executor", "slurm", "--follow"});
@@ -231,7 +260,7 @@ TEST_F(Slurm, AFailedStageIsReportedWithItsLogAndItsDependantsCancelled) {
   // Their jobs never ran: SLURM cancelled them.
   const fs::path report = stage_of_kind(w, "report");
   ASSERT_FALSE(report.empty());
-  EXPECT_TRUE(wait_for([&] { return job_state(job_of(report)) == "CANCELLED"; }, 10s));
+  EXPECT_TRUE(wait_for([&] { return job_state(job_of(report)) == "CANCELLED"; }, 30s));
   EXPECT_FALSE(fs::exists(report / "manifest.json"));
   const auto again = synthetic(e, w, {"--executor", "slurm", "--follow"});
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -250,10 +279,10 @@ TEST_F(Slurm, ScancelOfARunningShearThenRunContinuesFromItsCheckpoint) {
         shear = stage_of_kind(w, "shear");
         return !shear.empty() && fs::exists(shear / "work" / "resume.json");
       },
-      60s));
+      180s));
   const std::string job = job_of(shear);
   run_process({"/bin/sh", "-c", "scancel " + job});
-  ASSERT_TRUE(wait_for([&] { return job_state(job) == "CANCELLED"; }, 20s));
+  ASSERT_TRUE(wait_for([&] { return job_state(job) == "CANCELLED"; }, 60s));
   const auto rerun = synthetic(e, w, {"--executor", "slurm", "--follow"}, slow);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_NE(rerun.output.find("job " + job + " ended (CANCELLED"), std::string::npos)

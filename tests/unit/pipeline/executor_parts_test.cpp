@@ -5,9 +5,11 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "exec/command_output.hpp"
 #include "exec/cpu_allocation.hpp"
+#include "exec/progress_display.hpp"
 #include "exec/slurm_scheduler.hpp"
 #include "stages/physics_version.hpp"
 
@@ -136,6 +138,24 @@ TEST(CommandOutput, KeepsStdoutAndStderrApartAndTheExitCode) {
   EXPECT_EQ(result.out, "out\n");
   EXPECT_EQ(result.err, "err\n");
   EXPECT_EQ(run_command({"/no/such/program"}).exit_code, 127);
+}
+
+TEST(ProgressLine, IsCutToTheTerminalWidthWithoutSplittingACharacter) {
+  EXPECT_EQ(exec::fit_to_width("12345", 5), "12345");
+  EXPECT_EQ(exec::fit_to_width("123456", 5), "12...");
+  // "μ" is two bytes and one column: cut by characters, never inside one
+  EXPECT_EQ(exec::fit_to_width("\u03bc\u03bc\u03bc\u03bc\u03bc\u03bc", 5), "\u03bc\u03bc...");
+  EXPECT_EQ(exec::fit_to_width("123456", 2), "..");
+  EXPECT_EQ(exec::fit_to_width("123456", 0), "");
+}
+
+TEST(ProgressLine, DurationsStayReadableAtAnyRate) {
+  EXPECT_EQ(exec::format_duration(65.0), "1:05");
+  EXPECT_EQ(exec::format_duration(3725.0), "1:02:05");
+  EXPECT_EQ(exec::format_duration(-1.0), "?");
+  EXPECT_EQ(exec::format_duration(std::nan("")), "?");
+  // a timestep of 1e-300 s gives a rate near zero: no wrapped integer
+  EXPECT_EQ(exec::format_duration(exec::eta_seconds(1e-300, 10.0)), ">999 h");
 }
 
 }  // namespace

@@ -37,9 +37,14 @@ TEST(UserJson, RefusesNestingDeeperThanTheLimitWithoutRecursing) {
 TEST(UserJson, RefusesAKeyGivenTwiceInOneObject) {
   EXPECT_EQ(message_of(R"({"timestep": "15 ns", "outputs": {"timestep": 1}})"), "");
   EXPECT_NE(message_of(R"({"timestep": "15 ns", "x": 1, "timestep": "20 ns"})")
-                .find("the key \"timestep\" is given twice"),
+                .find("/timestep: the key is given twice"),
             std::string::npos);
+  EXPECT_EQ(message_of(R"({"base": {"runs": [{"a": 1}, {"b": 2, "a/~": 3, "a/~": 4}]}})")
+                .rfind("/base/runs/1/a~1~0: the key is given twice", 0),
+            0u);
+  EXPECT_EQ(message_of(R"({"a": [[1, 2], {"k": 1, "k": 2}]})").rfind("/a/1/k:", 0), 0u);
   EXPECT_NE(message_of("{\"a\": [1, 2").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message_of("{\"a\": 1e999}").find("out of range"), std::string::npos);
 }
 
 }  // namespace

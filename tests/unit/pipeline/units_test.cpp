@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 namespace gsx::experiment {
 namespace {
 
@@ -21,6 +23,19 @@ TEST(Units, ConvertsToSi) {
   EXPECT_DOUBLE_EQ(parse("2.9 g/cm^3", "kg/m^3"), 2900.0);
   EXPECT_DOUBLE_EQ(parse("2 mg", "kg"), 2e-6);
   EXPECT_DOUBLE_EQ(parse("  1e6  ", "Pa"), 1e6);
+  EXPECT_DOUBLE_EQ(parse("90 \u03bcm", "m"), 9e-5);  // the Greek letter, beside the micro sign
+  EXPECT_DOUBLE_EQ(parse("-9.81 m/s^2", "m/s^2"), -9.81);
+  EXPECT_DOUBLE_EQ(parse("-9.81 m/s\u00b2", "m/s^2"), -9.81);
+}
+
+TEST(Units, RejectsNonFiniteNumbersAndOverflow) {
+  std::string reason;
+  for (const auto& [text, unit] :
+       {std::pair{"inf m", "m"}, {"nan m", "m"}, {"-inf", "m"}, {"1e308 GPa", "Pa"}}) {
+    reason.clear();
+    EXPECT_FALSE(parse_quantity(text, unit, reason)) << text;
+    EXPECT_NE(reason.find("is not a finite number"), std::string::npos) << text << ": " << reason;
+  }
 }
 
 TEST(Units, RejectsWrongDimensionAndNamesTheChoices) {
