@@ -13,6 +13,7 @@
 #include "exec/run_experiment.hpp"
 #include "exec/slurm_executor.hpp"
 #include "exec/slurm_job_record.hpp"
+#include "exec/stage_selection.hpp"
 #include "stages/physics_version.hpp"
 
 namespace gsx::cli {
@@ -58,6 +59,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     std::string progress = "auto";
     std::string executor;
     bool follow = false;
+    std::vector<std::string> rerun;
   };
   auto options = std::make_shared<Options>();
   command->add_option("experiment", options->file, "Experiment JSON (default: the quickstart)")
@@ -87,6 +89,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_flag("--follow,-f", options->follow,
                     "slurm: stay until every job has ended, ingesting as they finish (default: "
                     "submit and return)");
+  command->add_option("--rerun", options->rerun,
+                      "Recompute this stage and every stage that depends on it, from their start: "
+                      "a key prefix (6 characters or more) or a name as gsx status shows them; "
+                      "may be repeated");
   command->callback([options, &exit_code] {
     const auto experiment = load_experiment_or_fail(options->file);
     // Absolute: workers start in their stage directory (sbatch --chdir), not here.
@@ -95,6 +101,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
                                  : std::filesystem::path(options->workdir))};
     const std::string version = stages::physics_version();
     const auto plan = dag::build_plan(experiment, version);
+    std::vector<std::size_t> rerun;
+    try {
+      rerun = exec::stages_to_rerun(plan, experiment, options->rerun);
+    } catch (const std::invalid_argument& e) {
+      throw UserError(e.what(), kUsage);
+    }
     if (options->dry_run) {
       fmt::print("{}",
                  exec::format_explanation(plan, experiment,
@@ -112,6 +124,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     run_options.terminal =
         options->progress == "bar" || (options->progress == "auto" && ::isatty(STDERR_FILENO));
     run_options.physics_version = version;
+    run_options.rerun = rerun;
     const std::vector<std::string> worker{exec::current_executable().string(), "worker"};
     std::unique_ptr<exec::Executor> executor;
     if (executor_name == "slurm") {

@@ -1,5 +1,6 @@
 #include "exec/orchestrator.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <deque>
@@ -64,7 +65,8 @@ std::string log_tail(const std::filesystem::path& log, std::size_t lines) {
 }
 
 Orchestrator::Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
-                           const Workdir& workdir, std::string physics_version, int retries)
+                           const Workdir& workdir, std::string physics_version, int retries,
+                           const std::vector<std::size_t>& rerun)
     : experiment_(experiment),
       plan_(plan),
       workdir_(workdir),
@@ -79,6 +81,10 @@ Orchestrator::Orchestrator(const experiment::Experiment& experiment, const dag::
   const std::int64_t experiment_id = store_.record_experiment(experiment, utc_now());
   const auto run_ids = store_.record_runs(experiment_id, experiment);
   store_.record_plan(plan, run_ids, physics_version_, "stages");
+  for (const std::size_t i : rerun) {
+    spdlog::info("rerun: {} ({}) from its start", stage_name(i), plan_.stage(i).key.substr(0, 12));
+    std::filesystem::remove_all(stage_dir(i));
+  }
   reconcile();
 }
 
@@ -96,6 +102,7 @@ std::optional<std::int64_t> Orchestrator::seed_of(std::size_t index) const {
 
 void Orchestrator::reconcile() {
   const auto records = store_.stage_records();
+  std::vector<std::size_t> unreadable;
   for (std::size_t i = 0; i < plan_.size(); ++i) {
     const auto& stage = plan_.stage(i);
     const auto dir = stage_dir(i);
@@ -109,11 +116,11 @@ void Orchestrator::reconcile() {
     if (manifest) {
       const auto damaged = stages::damaged_artifacts(dir, *manifest);
       if (damaged.empty()) {
-        if (record.status != StageStatus::done) {
-          store_.ingest(dir, *manifest, experiment_, seed_of(i));
-          if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir_);
+        if (record.status == StageStatus::done || ingest(i, *manifest)) {
+          slots_[i].state = StageStatus::done;
+        } else {
+          unreadable.push_back(i);
         }
-        slots_[i].state = StageStatus::done;
         continue;
       }
       spdlog::warn("{} ({}): artifact {} does not match its SHA-256; recomputing", stage_name(i),
@@ -123,6 +130,35 @@ void Orchestrator::reconcile() {
     }
     if (record.status != StageStatus::pending) store_.mark_status(stage.key, StageStatus::pending);
   }
+  for (const std::size_t i : unreadable) skip_dependants(i);
+}
+
+bool Orchestrator::ingest(std::size_t index, const stages::Manifest& manifest) {
+  const auto& stage = plan_.stage(index);
+  const auto dir = stage_dir(index);
+  try {
+    const std::size_t rows = store_.ingest(dir, manifest, experiment_, seed_of(index));
+    if (stage.kind == dag::StageKind::report) copy_figures(dir, manifest, workdir_);
+    spdlog::info("done: {} in {:.1f} s ({} rows)", stage_name(index), manifest.worker.wall_seconds,
+                 rows);
+    return true;
+  } catch (const std::exception& e) {
+    fail(index, 0,
+         fmt::format("its output cannot be ingested ({}); recompute it with gsx run --rerun {}",
+                     e.what(), stage.key.substr(0, 12)));
+    return false;
+  }
+}
+
+void Orchestrator::fail(std::size_t index, int exit_code, const std::string& reason) {
+  const auto& stage = plan_.stage(index);
+  const std::string name = stage_name(index);
+  const auto log = stage_dir(index) / "stage.log";
+  slots_[index].state = StageStatus::failed;
+  store_.mark_status(stage.key, StageStatus::failed, reason);
+  spdlog::error("failed: {} ({}{}); log {}:\n{}", name, stage.key.substr(0, 12),
+                exit_code != 0 ? fmt::format(", exit {}", exit_code) : "", log.string(), reason);
+  failures_.push_back({name, stage.key, exit_code, log.string(), reason});
 }
 
 bool Orchestrator::launchable(std::size_t index) const {
@@ -190,15 +226,24 @@ void Orchestrator::finish(const StageEnd& end, bool stopping) {
   const auto dir = stage_dir(i);
   const std::string name = stage_name(i);
   std::optional<Manifest> manifest;
-  if (end.kind == StageEnd::Kind::exited && end.exit_code == 0)
-    manifest = stages::read_manifest(dir);
+  if (end.kind == StageEnd::Kind::exited && end.exit_code == 0) {
+    try {
+      manifest = stages::read_manifest(dir);
+    } catch (const std::exception& e) {
+      fail(i, 0, fmt::format("its manifest cannot be read ({}); recompute it with gsx run --rerun {}",
+                             e.what(), stage.key.substr(0, 12)));
+      skip_dependants(i);
+      return;
+    }
+  }
   if (manifest) {
     if (end.cpu_seconds) manifest->worker.cpu_seconds = *end.cpu_seconds;
     if (end.peak_memory_bytes) manifest->worker.peak_memory_bytes = *end.peak_memory_bytes;
-    const std::size_t rows = store_.ingest(dir, *manifest, experiment_, seed_of(i));
-    if (stage.kind == dag::StageKind::report) copy_figures(dir, *manifest, workdir_);
-    slot.state = StageStatus::done;
-    spdlog::info("done: {} in {:.1f} s ({} rows)", name, manifest->worker.wall_seconds, rows);
+    if (ingest(i, *manifest)) {
+      slot.state = StageStatus::done;
+    } else {
+      skip_dependants(i);
+    }
     return;
   }
   const bool interrupted =
@@ -223,10 +268,7 @@ void Orchestrator::finish(const StageEnd& end, bool stopping) {
                  slot.failures_here, retries_);
     return;
   }
-  slot.state = StageStatus::failed;
-  store_.mark_status(stage.key, StageStatus::failed, tail);
-  spdlog::error("failed: {} (exit {}); log {}:\n{}", name, end.exit_code, log.string(), tail);
-  failures_.push_back({name, stage.key, end.exit_code, log.string(), tail});
+  fail(i, end.exit_code, tail);
   skip_dependants(i);
 }
 

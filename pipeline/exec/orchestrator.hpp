@@ -56,9 +56,11 @@ struct StageEnd {
 class Orchestrator {
  public:
   // Takes the workdir's lock (throws WorkdirLocked), records experiment, runs and plan in the
-  // store and reconciles every stage with its directory.
+  // store, removes the directories of the stages in `rerun` (exec/stage_selection.hpp) and
+  // reconciles every stage with its directory.
   Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
-               const Workdir& workdir, std::string physics_version, int retries);
+               const Workdir& workdir, std::string physics_version, int retries,
+               const std::vector<std::size_t>& rerun = {});
 
   const dag::Plan& plan() const { return plan_; }
   const experiment::Experiment& experiment() const { return experiment_; }
@@ -95,6 +97,10 @@ class Orchestrator {
     std::chrono::steady_clock::time_point started{};
   };
   void reconcile();
+  // Ingests a stage's rows; false (the stage failed, with the reason and how to recover) when its
+  // output cannot be read, so that one bad stage never stops the others.
+  bool ingest(std::size_t index, const stages::Manifest& manifest);
+  void fail(std::size_t index, int exit_code, const std::string& reason);
   void skip_dependants(std::size_t failed);
   std::optional<std::int64_t> seed_of(std::size_t index) const;
 

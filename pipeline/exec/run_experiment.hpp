@@ -7,6 +7,7 @@
 // resumes: done stages are verified by SHA-256 and skipped, corrupted ones recomputed, stale
 // "running" records reset, queued SLURM jobs adopted.
 #include <chrono>
+#include <vector>
 
 #include "dag/plan.hpp"
 #include "exec/executor.hpp"
@@ -24,6 +25,8 @@ struct RunOptions {
   bool follow = true;
   // After the first interrupt, how long running stages get to checkpoint before SIGKILL.
   std::chrono::seconds stop_grace{120};
+  // Stages recomputed from their start (exec/stage_selection.hpp: with their dependants).
+  std::vector<std::size_t> rerun;
 };
 
 // Throws WorkdirLocked when another gsx run owns the workdir.

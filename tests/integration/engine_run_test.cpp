@@ -154,7 +154,22 @@ TEST_F(EngineRun, SigtermCheckpointsTheShearAndResumesBitIdentically) {
     wait_process(pid);
   }
   ASSERT_TRUE(shearing) << "no shear stage was running within 5 minutes";
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // A stop before the shear's first steps (its worker still loading the consolidated layer, which
+  // under load takes a while) leaves nothing to checkpoint: wait for its first rows.
+  const auto stepping = [&] {
+    std::error_code error;  // files come and go while the run writes
+    for (fs::recursive_directory_iterator it(w / "stages", error), end; !error && it != end;
+         it.increment(error)) {
+      if (it->path().filename() == "time_series.tsv" &&
+          it->path().parent_path().filename() == "work" && fs::file_size(it->path(), error) > 0) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int i = 0; i < 6000 && !stepping(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   ::kill(pid, SIGTERM);
   EXPECT_EQ(wait_process(pid), 130);
   bool checkpoint = false;

@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "gsx_process.hpp"
+#include "stages/manifest.hpp"
+#include "util/sha256.hpp"
 
 namespace gsx::testing {
 namespace {
@@ -175,6 +177,45 @@ TEST_F(Executor, ADamagedDatabaseIsSetAsideAndRebuiltFromTheStages) {
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 26);
   const auto quiet = run(w);
   EXPECT_EQ(quiet.output.find("is damaged"), std::string::npos) << quiet.output;
+}
+
+// A stage whose published output is bad under a manifest that vouches for it (a worker bug, a
+// hand edit with the checksum updated): ingesting it fails that stage alone, with how to recover,
+// and --rerun recomputes it and what depends on it.
+TEST_F(Executor, AStageWhoseOutputCannotBeIngestedFailsAloneAndRerunRecomputesIt) {
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  const std::string results = dump_results(w / "gsx.sqlite");
+  fs::path victim;
+  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
+    if (entry.path().filename() == "time_series.tsv") victim = entry.path();
+  }
+  ASSERT_FALSE(victim.empty());
+  const fs::path stage_dir = victim.parent_path();
+  std::ofstream(victim, std::ios::app) << "1\t2\t3\n";  // a row with too few fields
+  stages::Manifest manifest = *stages::read_manifest(stage_dir);
+  for (auto& artifact : manifest.artifacts) {
+    if (artifact.path != "time_series.tsv") continue;
+    artifact.sha256 = util::sha256_file(victim);
+    artifact.bytes = fs::file_size(victim);
+  }
+  stages::write_manifest(stage_dir, manifest);
+  fs::remove(w / "gsx.sqlite");  // so that every stage is ingested again
+  const auto broken = run(w);
+  EXPECT_EQ(broken.exit_code, 1) << broken.output;
+  const std::string key = stage_dir.filename().string().substr(0, 12);
+  EXPECT_NE(broken.output.find("cannot be ingested"), std::string::npos) << broken.output;
+  EXPECT_NE(broken.output.find("gsx run --rerun " + key), std::string::npos) << broken.output;
+  EXPECT_EQ(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM stages WHERE status = 'failed'"), 1);
+  EXPECT_GT(count_rows(w / "gsx.sqlite", "SELECT count(*) FROM stages WHERE status = 'done'"), 15);
+  const auto status = gsx({"status", "--workdir", w.string()});
+  EXPECT_NE(status.output.find("--rerun " + key), std::string::npos) << status.output;
+  const auto unknown = run(w, {"--rerun", "ffffffffff"});
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  const auto rerun = run(w, {"--rerun", key});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_NE(rerun.output.find("rerun: "), std::string::npos) << rerun.output;
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
 }
 
 TEST_F(Executor, SecondRunOnALockedWorkdirRefuses) {

@@ -14,6 +14,7 @@ namespace gsx::dem {
 World::World(MaterialTable materials, WorldParams params)
     : materials_(std::move(materials)), params_(std::move(params)) {
   threads_ = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+  team_size_ = TeamSizeGovernor(threads_);
 }
 
 int World::add_particle(const ParticleSpec& spec) {

@@ -62,7 +62,7 @@ void World::compute_forces(bool update_history) {
   Vec3* const from_free_out = force_from_free_.data();
   const bool parallel = particles_.size() >= 512;
 
-#pragma omp parallel num_threads(threads_) if (parallel)
+#pragma omp parallel num_threads(team_size_.team()) if (parallel)
   {
     const int team = omp_get_num_threads();
     const int member = omp_get_thread_num();

@@ -2,6 +2,7 @@
 // update (the history store hands the tangential history over to the new list).
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 #include "gsx/dem/world.hpp"
@@ -10,6 +11,7 @@ namespace gsx::dem {
 
 void World::step() {
   if (!initialized_) throw ConfigError("World::step() before initialize() or resume()");
+  const auto start = std::chrono::steady_clock::now();
   const double moved_squared = kick_drift_place();  // steps 1-4
   if (neighbors_.needs_rebuild(moved_squared, particles_.size())) rebuild_neighbors();
   compute_forces(true);
@@ -21,6 +23,10 @@ void World::step() {
   ++step_;
   time_ += params_.timestep;
   for (const StepObserver& observer : observers_) observer(*this);
+  if (particles_.size() >= 512) {  // smaller systems run every loop on one thread
+    team_size_.record(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
 }
 
 void World::run(std::uint64_t steps) {
@@ -69,7 +75,7 @@ double World::kick_drift_place() {
   // Not built for these particles: the list is due anyway, and nothing is measured.
   const bool measure = neighbors_.built_for(particles_.size());
   double largest = 0;
-#pragma omp parallel num_threads(threads_) if (n >= 512)
+#pragma omp parallel num_threads(team_size_.team()) if (n >= 512)
   {
     double moved = 0;
 #pragma omp for schedule(static) nowait
@@ -115,7 +121,7 @@ void World::half_kick() {
   const std::int32_t* const body = particles_.body.data();
   const RigidBody* const bodies = bodies_.data();
   const long long n = static_cast<long long>(particles_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= 512)
+#pragma omp parallel for schedule(static) num_threads(team_size_.team()) if (n >= 512)
   for (long long i = 0; i < n; ++i) {
     if (body[i] >= 0) {
       v[i] = bodies[body[i]].velocity;
@@ -156,8 +162,8 @@ void World::place_members() {
 
 void World::rebuild_neighbors() {
   history_.keep_for_hand_over(neighbors_);
-  neighbors_.build(particles_, params_.box, params_.skin, threads_);
-  history_.hand_over(neighbors_, threads_);
+  neighbors_.build(particles_, params_.box, params_.skin, team_size_.team());
+  history_.hand_over(neighbors_, team_size_.team());
   const std::size_t pairs = neighbors_.pair_count();
   pair_force_.resize(pairs);
   pair_torque_i_.resize(pairs);

@@ -32,6 +32,7 @@
 #include "gsx/dem/neighbor_list.hpp"
 #include "gsx/dem/particles.hpp"
 #include "gsx/dem/rigid_body.hpp"
+#include "gsx/dem/team_size_governor.hpp"
 #include "gsx/dem/timestep.hpp"
 #include "gsx/dem/wall.hpp"
 
@@ -157,6 +158,7 @@ class World {
   std::uint64_t step_ = 0;
   double time_ = 0;
   int threads_ = 1;
+  TeamSizeGovernor team_size_{1};  // how many of threads_ each step uses
   bool initialized_ = false;
   bool records_valid_ = false;  // false after resume() until the next force evaluation
 };
