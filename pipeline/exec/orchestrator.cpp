@@ -230,8 +230,9 @@ void Orchestrator::finish(const StageEnd& end, bool stopping) {
     try {
       manifest = stages::read_manifest(dir);
     } catch (const std::exception& e) {
-      fail(i, 0, fmt::format("its manifest cannot be read ({}); recompute it with gsx run --rerun {}",
-                             e.what(), stage.key.substr(0, 12)));
+      fail(i, 0,
+           fmt::format("its manifest cannot be read ({}); recompute it with gsx run --rerun {}",
+                       e.what(), stage.key.substr(0, 12)));
       skip_dependants(i);
       return;
     }

@@ -17,8 +17,7 @@ std::size_t find_stage(const dag::Plan& plan, const experiment::Experiment& expe
   std::vector<std::size_t> matches;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const auto& stage = plan.stage(i);
-    const bool by_key =
-        selector.size() >= kShortestKeyPrefix && stage.key.rfind(selector, 0) == 0;
+    const bool by_key = selector.size() >= kShortestKeyPrefix && stage.key.rfind(selector, 0) == 0;
     if (by_key || dag::describe_stage(stage, experiment) == selector) matches.push_back(i);
   }
   if (matches.size() == 1) return matches.front();

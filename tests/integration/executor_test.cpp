@@ -61,6 +61,14 @@ class Executor : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return gsx(args, env);
   }
+  // A shear stage's published time_series.tsv (the last one found), for damaging it.
+  static fs::path published_time_series(const fs::path& workdir) {
+    fs::path found;
+    for (const auto& entry : fs::recursive_directory_iterator(workdir / "stages")) {
+      if (entry.path().filename() == "time_series.tsv") found = entry.path();
+    }
+    return found;
+  }
   fs::path root_;
   fs::path experiment_;
 };
@@ -140,10 +148,7 @@ TEST_F(Executor, DamagedArtifactIsRecomputedToTheSameBytes) {
   const fs::path w = root_ / "w";
   ASSERT_EQ(run(w).exit_code, 0);
   const std::string results = dump_results(w / "gsx.sqlite");
-  fs::path victim;
-  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
-    if (entry.path().filename() == "time_series.tsv") victim = entry.path();
-  }
+  const fs::path victim = published_time_series(w);
   ASSERT_FALSE(victim.empty());
   std::ofstream(victim, std::ios::app) << "garbage\n";
   const auto again = run(w);
@@ -186,10 +191,7 @@ TEST_F(Executor, AStageWhoseOutputCannotBeIngestedFailsAloneAndRerunRecomputesIt
   const fs::path w = root_ / "w";
   ASSERT_EQ(run(w).exit_code, 0);
   const std::string results = dump_results(w / "gsx.sqlite");
-  fs::path victim;
-  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
-    if (entry.path().filename() == "time_series.tsv") victim = entry.path();
-  }
+  const fs::path victim = published_time_series(w);
   ASSERT_FALSE(victim.empty());
   const fs::path stage_dir = victim.parent_path();
   std::ofstream(victim, std::ios::app) << "1\t2\t3\n";  // a row with too few fields

@@ -14,7 +14,7 @@ class TeamSizeGovernor {
   static constexpr double kRunSeconds = 2.0;      // between comparisons
   static constexpr double kWindowSeconds = 0.05;  // timed per team in a comparison
   static constexpr int kMinWindowSteps = 20;
-  static constexpr int kSettleSteps = 5;  // untimed after a team change (re-split, cold caches)
+  static constexpr int kSettleSteps = 5;   // untimed after a team change (re-split, cold caches)
   static constexpr double kMargin = 0.05;  // the other team must be this much faster to win
 
   // `most`: the threads the World was given (1: the governor never changes anything).
