@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-scripts/build.sh release
+scripts/build.sh release gsx  # only what the quickstart needs; scripts/test.sh builds the rest
 gsx=build/release/pipeline/gsx
 workdir="${GSX_WORKDIR:-runs/quickstart}"
 "$gsx" run experiments/quickstart.json --workdir "$workdir"
