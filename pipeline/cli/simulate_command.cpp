@@ -80,7 +80,7 @@ nlohmann::json read_scene_document(const std::string& scene_file) {
   try {
     return util::parse_user_json(text);
   } catch (const util::JsonInputError& e) {
-    throw UserError(scene_file + ": /: " + e.what(), kBadInput);
+    throw UserError(scene_file + ": " + e.pointer() + ": " + e.what(), kBadInput);
   }
 }
 

@@ -44,6 +44,7 @@ json canonical_assignments(const SchemaValidator& schema, const json& assignment
       out[key] = schema.canonicalize(*sub, value, key_path, diagnostics);
       continue;
     }
+    if (!value.is_array()) continue;  // the schema has said it must be a list
     json values = json::array();
     std::set<std::string> seen;
     for (std::size_t i = 0; i < value.size(); ++i) {
@@ -170,7 +171,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   try {
     document = util::parse_user_json(text);
   } catch (const util::JsonInputError& e) {
-    diagnostics.add("/", e.what());
+    diagnostics.add(e.pointer(), e.what());
     throw InvalidExperiment(source, std::move(diagnostics));
   }
   const SchemaValidator& schema = experiment_schema();

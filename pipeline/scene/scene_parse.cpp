@@ -372,7 +372,7 @@ Scene load_scene(const std::filesystem::path& path) {
   try {
     document = util::parse_user_json(text.str());
   } catch (const util::JsonInputError& e) {
-    diagnostics.add("/", e.what());
+    diagnostics.add(e.pointer(), e.what());
     throw InvalidScene(path.string(), diagnostics);
   }
   Scene scene = parse_scene(document, diagnostics);

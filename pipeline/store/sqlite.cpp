@@ -5,12 +5,28 @@
 #include <cctype>
 #include <utility>
 
+#include "util/environment_error.hpp"
+
 namespace gsx::store {
 namespace {
 
+// The machine refused (disk full, read-only medium, permission, an I/O error) rather than the
+// SQL or the file's contents being wrong.
+bool refused_by_the_machine(int rc) {
+  const int primary = rc & 0xff;
+  return primary == SQLITE_FULL || primary == SQLITE_IOERR || primary == SQLITE_READONLY ||
+         primary == SQLITE_CANTOPEN || primary == SQLITE_PERM;
+}
+
 void check(sqlite3* db, int rc, std::string_view what) {
   if (rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE) return;
-  throw SqliteError(std::string(what) + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+  const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  if (refused_by_the_machine(rc)) {
+    const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
+    throw util::EnvironmentError(std::string(what) + " (" + (file ? file : "database") +
+                                 "): " + message);
+  }
+  throw SqliteError(std::string(what) + ": " + message);
 }
 
 // "file:" URI of a path with ?immutable=1 (RFC 3986 percent-encoding of what a URI reserves).
@@ -41,6 +57,9 @@ Database::Database(const std::filesystem::path& path, Mode mode) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
     db_ = nullptr;
+    if (refused_by_the_machine(rc)) {
+      throw util::EnvironmentError("cannot open " + path.string() + ": " + message);
+    }
     throw SqliteError("cannot open " + path.string() + ": " + message);
   }
   sqlite3_busy_timeout(db_, 10000);

@@ -15,6 +15,8 @@ class EnvironmentError : public std::runtime_error {
   // `action` says what was attempted ("cannot write"); `error` is the errno it failed with.
   EnvironmentError(const std::string& action, const std::filesystem::path& path, int error)
       : std::runtime_error(action + " " + path.string() + ": " + std::strerror(error)) {}
+  // A message that already names the path and the cause (SQLite's, for one).
+  explicit EnvironmentError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace gsx::util

@@ -106,10 +106,8 @@ nlohmann::json parse_user_json(std::string_view text) {
   RepeatedKeyFinder finder;
   json::sax_parse(text, &finder);
   if (!finder.repeated().empty()) {
-    throw JsonInputError(
-        fmt::format("{}: the key is given twice in one object (only one value "
-                    "can hold)",
-                    finder.repeated()));
+    throw JsonInputError("the key is given twice in one object (only one value can hold)",
+                         finder.repeated());
   }
   json document;
   try {

@@ -5,16 +5,24 @@
 // parser would keep the last silently: a timestep given twice).
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
 
 namespace gsx::util {
 
 inline constexpr int kMaxJsonDepth = 64;
 
-// A document that is not valid JSON or fails a check above; what() says where and why.
+// A document that is not valid JSON or fails a check above; what() says why, pointer() where (the
+// JSON pointer of a repeated key; "/" when the text as a whole is at fault).
 class JsonInputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit JsonInputError(const std::string& reason, std::string pointer = "/")
+      : std::runtime_error(reason), pointer_(std::move(pointer)) {}
+  const std::string& pointer() const { return pointer_; }
+
+ private:
+  std::string pointer_;
 };
 
 nlohmann::json parse_user_json(std::string_view text);

@@ -132,13 +132,14 @@ TEST_F(DemStages, AStoppedSegmentRunAgainEndsWithTheBytesOfOneNeverStopped) {
 }
 
 // A resume point whose files were damaged after it was saved (a truncated time series, an edited
-// checkpoint) is dropped: the segment starts again and ends with the bytes of one never stopped,
-// instead of continuing from wrong data.
+// checkpoint, digits changed in a snapshot: issue 15's silently wrong result) is dropped: the
+// segment starts again and ends with the bytes of one never stopped, instead of continuing from
+// wrong data.
 TEST_F(DemStages, ADamagedResumePointStartsTheSegmentAgain) {
   run_chain(root / "straight");
   run(root / "straight", "shear/1");
   const fs::path straight = root / "straight" / stage("shear/1").key;
-  for (const std::string damage : {"truncated rows", "edited checkpoint"}) {
+  for (const std::string damage : {"truncated rows", "edited checkpoint", "edited snapshot"}) {
     const fs::path w = root / ("damaged " + damage);
     run_chain(w);
     stop = true;
@@ -147,6 +148,14 @@ TEST_F(DemStages, ADamagedResumePointStartsTheSegmentAgain) {
     const fs::path work = w / stage("shear/1").key / "work";
     if (damage == "truncated rows") {
       fs::resize_file(work / "time_series.tsv", fs::file_size(work / "time_series.tsv") / 2);
+    } else if (damage == "edited snapshot") {  // digits changed in a snapshot the segment wrote
+      fs::path snapshot;
+      for (const auto& entry : fs::directory_iterator(work / "snapshots")) snapshot = entry.path();
+      ASSERT_FALSE(snapshot.empty());
+      std::string bytes = util::read_text_file(snapshot);
+      const std::size_t digit = bytes.find_first_of("123456789", bytes.size() / 2);
+      bytes[digit] = bytes[digit] == '9' ? '1' : static_cast<char>(bytes[digit] + 1);
+      util::write_file_atomically(snapshot, bytes);
     } else {
       const json r = json::parse(util::read_text_file(work / "resume.json"));
       std::string bytes = util::read_text_file(work / r["checkpoint"].get<std::string>());

@@ -9,11 +9,12 @@
 namespace gsx::util {
 namespace {
 
+// "<pointer>: <reason>" of the refusal, "" when the text is accepted.
 std::string message_of(const std::string& text) {
   try {
     parse_user_json(text);
   } catch (const JsonInputError& e) {
-    return e.what();
+    return e.pointer() + ": " + e.what();
   }
   return "";
 }
