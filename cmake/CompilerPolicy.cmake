@@ -15,3 +15,10 @@ if(GSX_SANITIZE)
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(gsx_compiler_policy INTERFACE -fsanitize=address,undefined)
 endif()
+if(GSX_FUZZ)
+  # Coverage for libFuzzer in every gsx library, with the sanitizers that turn a bad read into a
+  # finding; the fuzz targets link the fuzzer's main (fuzz/CMakeLists.txt).
+  target_compile_options(gsx_compiler_policy INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(gsx_compiler_policy INTERFACE -fsanitize=address,undefined)
+endif()

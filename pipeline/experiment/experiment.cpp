@@ -60,46 +60,58 @@ json canonical_assignments(const SchemaValidator& schema, const json& assignment
   return out;
 }
 
+// Reads only what is there: a const json's operator[] on a missing key is undefined behaviour
+// (found by fuzz/experiment_fuzzer: a protocol without "protocol"), so every look-up below is
+// contains() and at().
 void check_series_and_protocols(const SchemaValidator& schema, json& canonical,
                                 const json& document, Diagnostics& diagnostics) {
+  const auto is_string_at = [](const json& object, const char* key) {
+    return object.is_object() && object.contains(key) && object.at(key).is_string();
+  };
   std::set<std::string> labels;
-  if (canonical.contains("series")) {
-    for (std::size_t k = 0; k < canonical["series"].size(); ++k) {
-      json& variant = canonical["series"][k];
+  if (canonical.contains("series") && canonical.at("series").is_array()) {
+    for (std::size_t k = 0; k < canonical.at("series").size(); ++k) {
+      json& variant = canonical.at("series").at(k);
       const std::string path = "/series/" + std::to_string(k);
-      if (!variant.is_object() || !variant["label"].is_string()) continue;
-      if (!labels.insert(variant["label"].get<std::string>()).second) {
+      if (!is_string_at(variant, "label")) continue;
+      if (!labels.insert(variant.at("label").get<std::string>()).second) {
         diagnostics.add(path + "/label", "repeats the label of an earlier variant");
       }
-      if (!variant["set"].is_object()) continue;
-      variant["set"] = canonical_assignments(schema, document["series"][k]["set"], path + "/set",
-                                             false, diagnostics);
-      for (const auto& [key, value] : variant["set"].items()) {
-        if (canonical.contains("sweep") && canonical["sweep"].contains(key)) {
+      const json::json_pointer given_set(path + "/set");
+      if (!variant.contains("set") || !variant.at("set").is_object() ||
+          !document.contains(given_set)) {
+        continue;
+      }
+      variant["set"] =
+          canonical_assignments(schema, document.at(given_set), path + "/set", false, diagnostics);
+      for (const auto& [key, value] : variant.at("set").items()) {
+        if (canonical.contains("sweep") && canonical.at("sweep").contains(key)) {
           diagnostics.add(pointer_append(path + "/set", key),
                           "is also swept in /sweep; set it in one place");
         }
       }
     }
   }
-  if (!canonical.contains("protocols")) return;
-  for (std::size_t p = 0; p < canonical["protocols"].size(); ++p) {
-    const json& protocol = canonical["protocols"][p];
+  if (!canonical.contains("protocols") || !canonical.at("protocols").is_array()) return;
+  for (std::size_t p = 0; p < canonical.at("protocols").size(); ++p) {
+    const json& protocol = canonical.at("protocols").at(p);
     const std::string path = "/protocols/" + std::to_string(p);
-    if (!protocol.is_object() || !protocol["protocol"].is_string()) continue;
+    if (!is_string_at(protocol, "protocol")) continue;
+    const std::string name = protocol.at("protocol").get<std::string>();
     const bool force = protocol.contains("normal_force");
     const bool from = protocol.contains("force_from");
-    if (protocol["protocol"] == "constant_pressure" && (force || from)) {
+    if (name == "constant_pressure" && (force || from)) {
       diagnostics.add(path,
                       "constant_pressure takes its load from loading.confining_stress; "
                       "remove normal_force and force_from");
-    } else if (protocol["protocol"] == "constant_force" && force == from) {
+    } else if (name == "constant_force" && force == from) {
       diagnostics.add(path, "constant_force needs exactly one of normal_force and force_from");
-    } else if (from && !labels.count(protocol["force_from"].get<std::string>())) {
+    } else if (is_string_at(protocol, "force_from") &&
+               !labels.count(protocol.at("force_from").get<std::string>())) {
+      const std::string wanted = protocol.at("force_from").get<std::string>();
       std::vector<std::string> names(labels.begin(), labels.end());
-      std::string reason = fmt::format("no series variant is labelled \"{}\"",
-                                       protocol["force_from"].get<std::string>());
-      if (auto guess = util::closest_match(protocol["force_from"].get<std::string>(), names)) {
+      std::string reason = fmt::format("no series variant is labelled \"{}\"", wanted);
+      if (auto guess = util::closest_match(wanted, names)) {
         reason += fmt::format("; did you mean \"{}\"?", *guess);
       }
       diagnostics.add(path + "/force_from", reason);
