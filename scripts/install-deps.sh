@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what gsx needs to build and test, from Debian 12's packages. Safe to run again.
-# Usage: scripts/install-deps.sh [--peers]   (--peers adds the tools benchmarks compare against)
+# Usage: scripts/install-deps.sh [--peers | --fuzz]   (--peers adds the tools benchmarks compare
+# against; --fuzz adds clang with libFuzzer and its OpenMP for scripts/fuzz.sh)
 set -euo pipefail
 packages=(build-essential cmake g++ clang-format pkg-config
   libeigen3-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libboost-graph-dev
@@ -8,6 +9,8 @@ packages=(build-essential cmake g++ clang-format pkg-config
   libcairo2-dev python3)
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(liggghts python3-networkx python3-igraph)
+elif [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang libclang-rt-14-dev libomp-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do
