@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "cli/commands.hpp"
+#include "util/environment_error.hpp"
 
 namespace gsx::cli {
 namespace {
@@ -62,7 +63,11 @@ std::filesystem::path default_workdir(const experiment::Experiment& experiment) 
 void set_up_logging(const std::filesystem::path& log_file) {
   std::vector<spdlog::sink_ptr> sinks{std::make_shared<spdlog::sinks::stderr_color_sink_mt>()};
   if (!log_file.empty()) {
-    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string()));
+    try {
+      sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string()));
+    } catch (const spdlog::spdlog_ex& e) {  // its message names the file and the reason
+      throw util::EnvironmentError(std::string("cannot open the log file: ") + e.what());
+    }
   }
   auto logger = std::make_shared<spdlog::logger>("gsx", sinks.begin(), sinks.end());
   logger->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%^%l%$] %v");

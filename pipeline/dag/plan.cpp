@@ -48,8 +48,8 @@ std::vector<std::size_t> Plan::input_indices(std::size_t index) const {
 }
 
 std::size_t shear_segment_count(const json& config) {
-  const double displacement = config["shear"]["displacement"].get<double>();
-  const double segment = config["shear"]["segment_displacement"].get<double>();
+  const double displacement = config.at("shear").at("displacement").get<double>();
+  const double segment = config.at("shear").at("segment_displacement").get<double>();
   // A relative tolerance keeps 0.1 / 0.02 at five segments despite rounding.
   return static_cast<std::size_t>(std::ceil(displacement / segment * (1.0 - 1e-12)));
 }

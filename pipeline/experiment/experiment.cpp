@@ -125,12 +125,12 @@ SlurmSettings slurm_settings(const json& section) {
   slurm.account = section.value("account", "");
   slurm.qos = section.value("qos", "");
   if (section.contains("time_limit")) {
-    for (const auto& [kind, seconds] : section["time_limit"].items()) {
+    for (const auto& [kind, seconds] : section.at("time_limit").items()) {
       slurm.time_limit_seconds[kind] = seconds.get<double>();
     }
   }
-  slurm.signal_before_limit_seconds = section["signal_before_limit"].get<double>();
-  slurm.extra_args = section["extra_args"].get<std::vector<std::string>>();
+  slurm.signal_before_limit_seconds = section.at("signal_before_limit").get<double>();
+  slurm.extra_args = section.at("extra_args").get<std::vector<std::string>>();
   return slurm;
 }
 
@@ -199,7 +199,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   if (!diagnostics.empty()) throw InvalidExperiment(source, std::move(diagnostics));
 
   Experiment experiment;
-  experiment.name = canonical["name"].get<std::string>();
+  experiment.name = canonical.at("name").get<std::string>();
   experiment.source = source;
   experiment.runs = expand_runs(canonical, diagnostics);
   Diagnostics warnings;
@@ -217,10 +217,10 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   }
   if (!diagnostics.empty()) throw InvalidExperiment(source, std::move(diagnostics));
   experiment.warnings = warnings.items();
-  experiment.shear_threads = canonical["execution"]["shear_threads"].get<int>();
-  experiment.analyze_threads = canonical["execution"]["analyze_threads"].get<int>();
-  experiment.executor = canonical["execution"]["executor"].get<std::string>();
-  experiment.slurm = slurm_settings(canonical["execution"]["slurm"]);
+  experiment.shear_threads = canonical.at("execution").at("shear_threads").get<int>();
+  experiment.analyze_threads = canonical.at("execution").at("analyze_threads").get<int>();
+  experiment.executor = canonical.at("execution").at("executor").get<std::string>();
+  experiment.slurm = slurm_settings(canonical.at("execution").at("slurm"));
   experiment.hash = util::sha256_hex(canonical.dump());
   experiment.canonical = std::move(canonical);
   return experiment;

@@ -32,17 +32,17 @@ std::string where(const RunSpec& run, const std::string& dotted) {
 void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& warnings) {
   const auto& c = run.config;
   const std::string in_run = run.label == "base" ? "" : fmt::format(" (run {})", run.label);
-  const double d_min = c["particles"]["diameter_min"].get<double>();
-  const double d_max = c["particles"]["diameter_max"].get<double>();
+  const double d_min = c.at("particles").at("diameter_min").get<double>();
+  const double d_max = c.at("particles").at("diameter_max").get<double>();
   if (d_min > d_max) {
     errors.add(
         where(run, "particles.diameter_min"),
         fmt::format("diameter_min {:g} m exceeds diameter_max {:g} m{}", d_min, d_max, in_run));
     return;
   }
-  const double lx = c["box"]["lx"].get<double>();
-  const double ly = c["box"]["ly"].get<double>();
-  const double lz = c["box"]["lz"].get<double>();
+  const double lx = c.at("box").at("lx").get<double>();
+  const double ly = c.at("box").at("ly").get<double>();
+  const double lz = c.at("box").at("lz").get<double>();
   const double n = static_cast<double>(run.n_particles);
   // Mean volume of a sphere with diameter uniform in [d_min, d_max]: pi/6 <d^3>.
   const double mean_d3 =
@@ -74,12 +74,12 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
   }
 
   gsx::dem::Material material;
-  material.youngs_modulus = c["material"]["youngs_modulus"].get<double>();
-  material.poisson_ratio = c["material"]["poisson_ratio"].get<double>();
-  material.density = c["material"]["density"].get<double>();
+  material.youngs_modulus = c.at("material").at("youngs_modulus").get<double>();
+  material.poisson_ratio = c.at("material").at("poisson_ratio").get<double>();
+  material.density = c.at("material").at("density").get<double>();
   const double rayleigh = gsx::dem::rayleigh_time(0.5 * d_min, material);
   const double max_dt = gsx::dem::kDefaultRayleighFraction * rayleigh;
-  const double dt = c["timestep"].get<double>();
+  const double dt = c.at("timestep").get<double>();
   if (dt > max_dt) {
     errors.add(where(run, "timestep"),
                fmt::format("{:g} s exceeds {:g} of the Rayleigh time of the smallest grain "
@@ -87,19 +87,19 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
                            dt, gsx::dem::kDefaultRayleighFraction, rayleigh, max_dt, in_run));
   }
 
-  const double sample_interval = c["outputs"]["sample_interval"].get<double>();
-  const double snapshot_interval = c["outputs"]["snapshot_interval"].get<double>();
+  const double sample_interval = c.at("outputs").at("sample_interval").get<double>();
+  const double snapshot_interval = c.at("outputs").at("snapshot_interval").get<double>();
   if (sample_interval < dt) {
     errors.add(where(run, "outputs.sample_interval"),
                fmt::format("must be at least the timestep {:g} s{}", dt, in_run));
   }
-  const double slip_interval = c["outputs"]["slip_snapshot_interval"].get<double>();
+  const double slip_interval = c.at("outputs").at("slip_snapshot_interval").get<double>();
   if (slip_interval > 0 && slip_interval < dt) {
     errors.add(where(run, "outputs.slip_snapshot_interval"),
                fmt::format("must be 0 or at least the timestep {:g} s{}", dt, in_run));
   }
-  const double trigger_drop = c["outputs"]["slip_trigger_drop"].get<double>();
-  const double min_mu_drop = c["analysis"]["min_mu_drop"].get<double>();
+  const double trigger_drop = c.at("outputs").at("slip_trigger_drop").get<double>();
+  const double min_mu_drop = c.at("analysis").at("min_mu_drop").get<double>();
   if (slip_interval > 0 && trigger_drop > min_mu_drop) {
     errors.add(where(run, "outputs.slip_trigger_drop"),
                fmt::format("must be at most analysis.min_mu_drop {:g}: the slips between the two "
@@ -111,9 +111,9 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
         where(run, "outputs.snapshot_interval"),
         fmt::format("must be at least the sample interval {:g} s{}", sample_interval, in_run));
   }
-  const double displacement = c["shear"]["displacement"].get<double>();
-  const double segment = c["shear"]["segment_displacement"].get<double>();
-  const double velocity = c["shear"]["velocity"].get<double>();
+  const double displacement = c.at("shear").at("displacement").get<double>();
+  const double segment = c.at("shear").at("segment_displacement").get<double>();
+  const double velocity = c.at("shear").at("velocity").get<double>();
   if (segment > displacement) {
     errors.add(where(run, "shear.segment_displacement"),
                fmt::format("{:g} m is longer than the whole shear displacement {:g} m{}", segment,

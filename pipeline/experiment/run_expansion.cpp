@@ -44,11 +44,11 @@ std::vector<Variant> sweep_points(const json& sweep) {
 std::vector<Variant> series_variants(const json& canonical) {
   if (!canonical.contains("series")) return {Variant{}};
   std::vector<Variant> variants;
-  const json& series = canonical["series"];
+  const json& series = canonical.at("series");
   for (std::size_t k = 0; k < series.size(); ++k) {
     Variant v;
-    v.label_part = series[k]["label"].get<std::string>();
-    for (const auto& [key, value] : series[k]["set"].items()) {
+    v.label_part = series[k].at("label").get<std::string>();
+    for (const auto& [key, value] : series[k].at("set").items()) {
       v.values[key] = value;
       v.origins[key] = pointer_append("/series/" + std::to_string(k) + "/set", key);
     }
@@ -67,7 +67,7 @@ json configure(const json& base, const Variant& sample, const Variant& point) {
 }  // namespace
 
 std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics) {
-  const json& base = canonical["base"];
+  const json& base = canonical.at("base");
   const auto points = sweep_points(canonical.value("sweep", json::object()));
   const auto samples = series_variants(canonical);
   json protocols = canonical.value("protocols", json::array());
@@ -94,7 +94,7 @@ std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics
                 "/protocols/" + std::to_string(p) + "/normal_force";
           }
           if (protocol.contains("force_from")) {
-            const std::string reference = protocol["force_from"].get<std::string>();
+            const std::string reference = protocol.at("force_from").get<std::string>();
             const auto it = std::find_if(samples.begin(), samples.end(), [&](const Variant& v) {
               return v.label_part == reference;
             });
@@ -107,14 +107,14 @@ std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics
             const json reference_config = configure(base, *it, point);
             const dem::LayerLoad reference_load{
                 dem::LoadingProtocol::kConstantPressure,
-                reference_config["loading"]["confining_stress"].get<double>(), 0};
+                reference_config.at("loading").at("confining_stress").get<double>(), 0};
             loading["normal_force"] =
-                dem::applied_load(reference_load, reference_config["box"]["lx"].get<double>(),
-                                  reference_config["box"]["lz"].get<double>());
+                dem::applied_load(reference_load, reference_config.at("box").at("lx").get<double>(),
+                                  reference_config.at("box").at("lz").get<double>());
             run.origins["loading.normal_force"] = "/protocols/" + std::to_string(p) + "/force_from";
           }
         }
-        run.protocol = loading["protocol"].get<std::string>();
+        run.protocol = loading.at("protocol").get<std::string>();
         if (run.protocol == "constant_pressure") loading.erase("normal_force");
         run.sample_label = sample.label_part.empty()
                                ? std::nullopt
@@ -124,12 +124,12 @@ std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics
         if (explicit_protocols)
           label += (label.empty() ? "" : " ") + std::string("protocol=") + run.protocol;
         run.label = label.empty() ? "base" : label;
-        run.confining_stress = loading["confining_stress"].get<double>();
+        run.confining_stress = loading.at("confining_stress").get<double>();
         if (loading.contains("normal_force"))
-          run.normal_force = loading["normal_force"].get<double>();
-        run.shear_velocity = run.config["shear"]["velocity"].get<double>();
-        run.n_particles = run.config["particles"]["count"].get<std::int64_t>();
-        run.seed = run.config["seed"].get<std::int64_t>();
+          run.normal_force = loading.at("normal_force").get<double>();
+        run.shear_velocity = run.config.at("shear").at("velocity").get<double>();
+        run.n_particles = run.config.at("particles").at("count").get<std::int64_t>();
+        run.seed = run.config.at("seed").get<std::int64_t>();
         runs.push_back(std::move(run));
       }
     }

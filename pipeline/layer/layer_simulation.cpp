@@ -40,7 +40,14 @@ void claim_directory(const LayerScene& scene, const fs::path& dir,
                           " holds a layer run already; pass --resume to continue it, or choose "
                           "another --out");
   }
-  if (json::parse(util::read_text_file(scene_file)) != scene.document) {
+  json recorded;
+  try {
+    recorded = json::parse(util::read_text_file(scene_file));
+  } catch (const json::parse_error& e) {
+    throw LayerRunRefused("cannot resume: " + scene_file.string() + " is damaged (" + e.what() +
+                          "); run again with another --out");
+  }
+  if (recorded != scene.document) {
     throw LayerRunRefused("cannot resume: " + scene_file.string() +
                           " differs from the scene given; resume with the same scene");
   }

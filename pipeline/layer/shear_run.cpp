@@ -9,6 +9,7 @@
 #include <gsx/dem/world.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "layer/slip_recorder.hpp"
 #include "layer/snapshot_file.hpp"
@@ -24,8 +25,11 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kStepsPerChunk = 2000;  // stop requests are honoured between chunks
+// The newest resume point and the one before it, kept in case the newest is found damaged.
 constexpr const char* kResumeFile = "resume.json";
+constexpr const char* kPreviousResumeFile = "resume.previous.json";
 
+// A checkpoint or slip queue of a resume point (resume_<n>.ckpt, resume_<n>.ckpt.queue).
 bool is_resume_checkpoint(const fs::path& file) {
   return file.filename().string().rfind("resume_", 0) == 0;
 }
@@ -104,30 +108,59 @@ std::deque<QueuedSnapshot> load_queue(const json& index, const fs::path& file) {
   return queue;
 }
 
-std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& control,
-                                 Progress& progress) {
-  const fs::path resume_path = dir / kResumeFile;
-  // A crash after the time series was handed on but before the caller finished leaves a resume
-  // point without its rows: the run starts again.
-  if (fs::exists(resume_path) && !fs::exists(dir / "time_series.tsv")) fs::remove(resume_path);
-  if (!fs::exists(resume_path)) return std::nullopt;
-  const json r = json::parse(util::read_text_file(resume_path));
-  std::string problem = damage(dir, r);
+// The resume point recorded in `record_file`, or nullopt with the reason it cannot be used.
+struct ResumePoint {
+  json record;
   std::optional<dem::ShearedLayer> layer;
-  if (problem.empty()) {
-    try {
-      layer.emplace(
-          dem::ShearedLayer::load(dir / r["checkpoint"].get<std::string>(), control.threads));
-    } catch (const dem::CheckpointError& e) {
-      problem = e.what();
+  std::string problem;  // "" when usable
+};
+
+ResumePoint read_resume_point(const fs::path& dir, const fs::path& record_file, int threads) {
+  ResumePoint point;
+  try {
+    point.record = json::parse(util::read_text_file(record_file));
+    point.problem = damage(dir, point.record);
+    if (point.problem.empty()) {
+      point.layer.emplace(
+          dem::ShearedLayer::load(dir / point.record.at("checkpoint").get<std::string>(), threads));
     }
+  } catch (const json::exception& e) {
+    point.problem = record_file.filename().string() + " is damaged (" + e.what() + ")";
+  } catch (const dem::CheckpointError& e) {
+    point.problem = e.what();
   }
-  if (!problem.empty()) {
-    spdlog::warn("the resume point in {} is not usable ({}): the run starts again", dir.string(),
-                 problem);
+  return point;
+}
+
+// The newest usable resume point, falling back to the one before it when the newest is damaged;
+// every fallback is logged. `resumed_from` gets the record used.
+std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& control,
+                                 Progress& progress, json& resumed_from) {
+  // A crash after the time series was handed on but before the caller finished leaves resume
+  // points without their rows: the run starts again.
+  if (!fs::exists(dir / "time_series.tsv")) {
+    fs::remove(dir / kResumeFile);
+    fs::remove(dir / kPreviousResumeFile);
+  }
+  std::optional<ResumePoint> usable;
+  for (const char* record_file : {kResumeFile, kPreviousResumeFile}) {
+    if (!fs::exists(dir / record_file)) continue;
+    ResumePoint point = read_resume_point(dir, dir / record_file, control.threads);
+    if (point.problem.empty()) {
+      usable.emplace(std::move(point));
+      break;
+    }
+    spdlog::warn("the resume point {} in {} is not usable ({}): {}", record_file, dir.string(),
+                 point.problem,
+                 record_file == std::string(kResumeFile) && fs::exists(dir / kPreviousResumeFile)
+                     ? "trying the one before it"
+                     : "the run starts again");
+  }
+  if (!usable) {
     remove_resume_point(dir);
     return std::nullopt;
   }
+  const json& r = usable->record;
   progress.snapshot_sha256 = r["snapshot_sha256"].get<std::vector<std::string>>();
   progress.steps_done = r["steps_done"].get<std::uint64_t>();
   progress.steps = r["steps"].get<std::uint64_t>();
@@ -135,13 +168,15 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
   progress.snapshots = r["snapshots"].get<std::size_t>();
   progress.time_origin = r["time_origin"].get<double>();
   progress.slip_recorder = r["slip_recorder"];
-  ShearStart state{std::move(*layer), progress.steps, progress.first_snapshot, progress.time_origin,
+  ShearStart state{std::move(*usable->layer), progress.steps, progress.first_snapshot,
+                   progress.time_origin,
                    slip_detector_from_json(progress.slip_recorder["detector"])};
   fs::resize_file(dir / "time_series.tsv", r["rows_bytes"].get<std::uintmax_t>());
   const std::string first_stale = snapshot_name(progress.first_snapshot + progress.snapshots);
   for (const auto& entry : fs::directory_iterator(dir / "snapshots")) {
     if (entry.path().filename().string() >= first_stale) fs::remove(entry.path());
   }
+  resumed_from = r;
   return state;
 }
 
@@ -154,7 +189,8 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   fs::create_directories(snapshots_dir);
 
   Progress progress;
-  std::optional<ShearStart> state = resume(dir, control, progress);
+  json newest_record;  // the resume point this run resumed from or saved last
+  std::optional<ShearStart> state = resume(dir, control, progress, newest_record);
   const bool resumed = state.has_value();
   if (resumed) {
     spdlog::info("resuming the shear at step {} of {}", progress.steps_done, progress.steps);
@@ -255,13 +291,22 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
         {"rows_sha256", prefix_sha256(rows_path, rows_bytes)},
         {"snapshot_sha256", progress.snapshot_sha256},
         {"checkpoint", name}};
+    // The previous point first: a crash between the two writes leaves it and an older newest.
+    if (!newest_record.is_null()) {
+      util::write_file_atomically(dir / kPreviousResumeFile, newest_record.dump(2) + "\n");
+    }
     util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");
+    util::fsync_directory(dir);
+    std::set<std::string> kept{name, queue_name};
+    if (!newest_record.is_null()) {
+      kept.insert(newest_record["checkpoint"].get<std::string>());
+      kept.insert(newest_record["slip_recorder"]["queue_file"].get<std::string>());
+    }
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string file = entry.path().filename().string();
-      if (is_resume_checkpoint(entry.path()) && file != name && file != queue_name) {
-        fs::remove(entry.path());
-      }
+      if (is_resume_checkpoint(entry.path()) && !kept.contains(file)) fs::remove(entry.path());
     }
+    newest_record = r;
   };
 
   const auto started = Clock::now();
@@ -307,6 +352,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
 
 void remove_resume_point(const fs::path& dir) {
   fs::remove(dir / kResumeFile);
+  fs::remove(dir / kPreviousResumeFile);
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (is_resume_checkpoint(entry.path())) fs::remove(entry.path());
   }

@@ -5,10 +5,13 @@
 //   time_series.tsv             the shear's rows (layer/time_series.hpp), appended as it runs
 //   snapshots/snapshot_<k>.tsv  (layer/snapshot_file.hpp), k counted from the first snapshot
 //   resume.json, resume_<n>.ckpt  the newest resume point: the layer's checkpoint after n steps
-//   resume_<n>.ckpt.queue       with the time-series bytes and snapshots that belong to it, and
-//                               the slip recorder's queued snapshots
+//   resume_<n>.ckpt.queue       with the time-series bytes and snapshots that belong to it
+//                               (their SHA-256), and the slip recorder's queued snapshots
+//   resume.previous.json        the resume point before it, with its checkpoint and queue
 // A run resumed from its resume point ends with the same files, bit for bit, as one never
-// stopped, at any thread count (the engine's checkpoint-restart is bit-identical).
+// stopped, at any thread count (the engine's checkpoint-restart is bit-identical). A resume point
+// whose files no longer match their checksums is not used: the run goes back to the one before
+// it, else starts again, and logs a warning saying which.
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -66,7 +69,7 @@ ShearRunResult run_shear(const std::filesystem::path& directory,
                          const std::function<ShearStart()>& start, const ShearRunControl& control,
                          const SlipSampling& sampling = {});
 
-// Removes the resume point of `directory` (its resume.json and checkpoint).
+// Removes the resume points of `directory` (their records, checkpoints and queues).
 void remove_resume_point(const std::filesystem::path& directory);
 
 }  // namespace gsx::layer

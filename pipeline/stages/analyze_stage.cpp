@@ -50,14 +50,14 @@ std::string particle_rows(const layer::SnapshotData& snapshot,
 void run_analyze_stage(StageContext& context) {
   const auto& shear = context.inputs().at(0);
   const json segment = json::parse(util::read_text_file(shear.directory / "segment.json"));
-  const auto& names = segment["snapshots"];
-  const std::size_t first = segment["first_snapshot"].get<std::size_t>();
+  const auto& names = segment.at("snapshots");
+  const std::size_t first = segment.at("first_snapshot").get<std::size_t>();
   std::string measures = util::tsv_line(
       {"snapshot", "step", "time", "shear_displacement", "nodes", "contacts", "b_mean", "b_max",
        "b_p50", "b_p90", "b_p99", "z_mean", "rattler_fraction", "components", "largest_component",
        "mean_path_length", "pe_total", "b_ccdf_json"});
   std::string particle_index = util::tsv_line({"snapshot", "path", "sha256", "particles"});
-  const double shear_start = segment["shear_start_time"].get<double>();
+  const double shear_start = segment.at("shear_start_time").get<double>();
   for (std::size_t k = 0; k < names.size(); ++k) {
     if (context.stop_requested()) throw StageInterrupted();
     const layer::SnapshotData snapshot =

@@ -44,13 +44,13 @@ report::RunSeries load_run(const StageInput& events, const std::string& label) {
 }  // namespace
 
 void run_report_stage(StageContext& context) {
-  const auto& labels = context.params()["runs"];
+  const auto& labels = context.params().at("runs");
   std::vector<report::RunSeries> runs;
   for (std::size_t i = 0; i < context.inputs().size(); ++i) {
     runs.push_back(load_run(context.inputs()[i], labels.at(i).get<std::string>()));
   }
   const auto figures =
-      report::experiment_figures(context.params()["experiment"].get<std::string>(), runs);
+      report::experiment_figures(context.params().at("experiment").get<std::string>(), runs);
   for (const auto& figure : figures) {
     context.write_artifact(figure.name + ".svg", report::render_svg(figure.chart));
     context.write_artifact(figure.name + ".png", report::render_png(figure.chart));

@@ -21,7 +21,7 @@ using nlohmann::json;
 
 void run_shear_stage(StageContext& context) {
   const json& p = context.params();
-  const std::size_t segment = p["segment"].get<std::size_t>();
+  const std::size_t segment = p.at("segment").get<std::size_t>();
   const auto& input = context.inputs().at(0);
   const auto work = context.work_directory();
 
@@ -36,13 +36,13 @@ void run_shear_stage(StageContext& context) {
       time_origin = layer.sample().time;
     } else {
       const json previous = json::parse(util::read_text_file(input.directory / "segment.json"));
-      first_snapshot = previous["first_snapshot"].get<std::size_t>() +
-                       previous["snapshot_count"].get<std::size_t>();
-      time_origin = previous["shear_start_time"].get<double>();
-      slip_detector = layer::slip_detector_from_json(previous["slip_detector"]);
+      first_snapshot = previous.at("first_snapshot").get<std::size_t>() +
+                       previous.at("snapshot_count").get<std::size_t>();
+      time_origin = previous.at("shear_start_time").get<double>();
+      slip_detector = layer::slip_detector_from_json(previous.at("slip_detector"));
     }
-    const double duration =
-        p["shear"]["segment_displacement"].get<double>() / p["shear"]["velocity"].get<double>();
+    const double duration = p.at("shear").at("segment_displacement").get<double>() /
+                            p.at("shear").at("velocity").get<double>();
     const std::uint64_t steps = layer.steps_for(duration);
     return layer::ShearStart{std::move(layer), steps, first_snapshot, time_origin, slip_detector};
   };

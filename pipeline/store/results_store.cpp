@@ -167,9 +167,9 @@ std::vector<std::int64_t> ResultsStore::record_runs(std::int64_t experiment_id,
         .bind(7, run.shear_velocity)
         .bind(8, run.n_particles)
         .bind(9, run.seed)
-        .bind(10, run.config["box"]["lx"].get<double>())
-        .bind(11, run.config["box"]["ly"].get<double>())
-        .bind(12, run.config["box"]["lz"].get<double>())
+        .bind(10, run.config.at("box").at("lx").get<double>())
+        .bind(11, run.config.at("box").at("ly").get<double>())
+        .bind(12, run.config.at("box").at("lz").get<double>())
         .bind(13, run.config.dump());
     upsert.run();
     select.bind(1, experiment_id).bind(2, run.label);

@@ -3,6 +3,8 @@
 #include <sqlite3.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <utility>
 
 #include "util/environment_error.hpp"
@@ -18,14 +20,20 @@ bool refused_by_the_machine(int rc) {
          primary == SQLITE_CANTOPEN || primary == SQLITE_PERM;
 }
 
+// The database file and the system's reason ("No space left on device") beside SQLite's message.
+// SQLite finds a full disk without always keeping the errno.
+std::string refusal(sqlite3* db, int rc, std::string_view what, const std::string& message) {
+  const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
+  int error = db ? sqlite3_system_errno(db) : 0;
+  if (error == 0 && (rc & 0xff) == SQLITE_FULL) error = ENOSPC;
+  return std::string(what) + " (" + (file && *file ? file : "database") + "): " + message +
+         (error != 0 ? std::string(" (") + std::strerror(error) + ")" : "");
+}
+
 void check(sqlite3* db, int rc, std::string_view what) {
   if (rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE) return;
   const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
-  if (refused_by_the_machine(rc)) {
-    const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
-    throw util::EnvironmentError(std::string(what) + " (" + (file ? file : "database") +
-                                 "): " + message);
-  }
+  if (refused_by_the_machine(rc)) throw util::EnvironmentError(refusal(db, rc, what, message));
   throw SqliteError(std::string(what) + ": " + message);
 }
 
@@ -79,6 +87,9 @@ void Database::execute(std::string_view sql) {
   if (rc != SQLITE_OK) {
     const std::string message = error ? error : sqlite3_errstr(rc);
     sqlite3_free(error);
+    if (refused_by_the_machine(rc)) {
+      throw util::EnvironmentError(refusal(db_, rc, "cannot write the database", message));
+    }
     throw SqliteError(message);
   }
 }

@@ -45,3 +45,13 @@ gtest_discover_tests(test_pipeline_slurm TEST_FILTER "-*TimeLimit*:*Quickstart*"
 gtest_discover_tests(test_pipeline_slurm TEST_FILTER "*TimeLimit*:*Quickstart*"
                      PROPERTIES LABELS slow RESOURCE_LOCK slurm
                      TIMEOUT 900)
+
+# Workdirs on a disk that fills up and on a read-only mount: the tests mount tmpfs and bind mounts
+# (root; skipped without the right, failed with GSX_REQUIRE_MOUNTS=1).
+add_executable(test_pipeline_media media_test.cpp gsx_process.cpp)
+target_link_libraries(test_pipeline_media PRIVATE gsx_pipeline GTest::gtest_main
+                      gsx_compiler_policy)
+target_compile_definitions(test_pipeline_media PRIVATE
+  GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>")
+add_dependencies(test_pipeline_media gsx_synthetic)
+gtest_discover_tests(test_pipeline_media PROPERTIES LABELS integration)

@@ -2,12 +2,16 @@
 // worker runs them: each reads only its parameters and its inputs' directories, publishes its
 // artifacts and tables; shear segments continue each other (time, snapshot numbering); a shear
 // segment stopped on request and run again ends with the bytes of one never stopped.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "dag/plan.hpp"
 #include "experiment/experiment.hpp"
@@ -163,6 +167,53 @@ TEST_F(DemStages, ADamagedResumePointStartsTheSegmentAgain) {
       util::write_file_atomically(work / r["checkpoint"].get<std::string>(), bytes);
     }
     run(w, "shear/1");
+    const fs::path dir = w / stage("shear/1").key;
+    for (const char* file : {"time_series.tsv", "segment.json", "snapshots/snapshot_000006.tsv"}) {
+      EXPECT_EQ(util::read_text_file(straight / file), util::read_text_file(dir / file))
+          << damage << ": " << file;
+    }
+  }
+}
+
+// Two resume points are kept: when the newest is damaged (an edited checkpoint, a resume.json that
+// is no longer JSON), the segment goes back to the one before it instead of to its start, and
+// still ends with the bytes of one never stopped.
+TEST_F(DemStages, ADamagedNewestResumePointFallsBackToThePreviousOne) {
+  run_chain(root / "straight");
+  run(root / "straight", "shear/1");
+  const fs::path straight = root / "straight" / stage("shear/1").key;
+  for (const std::string damage : {"edited checkpoint", "resume.json not JSON"}) {
+    const fs::path w = root / ("damaged " + damage);
+    run_chain(w);
+    stop = true;  // stopped after the first chunk of steps, then after the second
+    EXPECT_THROW(run(w, "shear/1"), StageInterrupted);
+    EXPECT_THROW(run(w, "shear/1"), StageInterrupted);
+    stop = false;
+    const fs::path work = w / stage("shear/1").key / "work";
+    const json newest = json::parse(util::read_text_file(work / "resume.json"));
+    const json previous = json::parse(util::read_text_file(work / "resume.previous.json"));
+    ASSERT_GT(newest["steps_done"], previous["steps_done"]);
+    ASSERT_TRUE(fs::exists(work / previous["checkpoint"].get<std::string>()));
+    if (damage == "edited checkpoint") {
+      const fs::path checkpoint = work / newest["checkpoint"].get<std::string>();
+      std::string bytes = util::read_text_file(checkpoint);
+      bytes[bytes.size() / 2] ^= 0x5a;
+      util::write_file_atomically(checkpoint, bytes);
+    } else {
+      util::write_file_atomically(work / "resume.json", "{\"steps_done\": 40");
+    }
+    // The bytes alone would not tell the previous point from a start again: the log does.
+    std::ostringstream log;
+    const auto default_logger = spdlog::default_logger();
+    spdlog::set_default_logger(std::make_shared<spdlog::logger>(
+        "test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+    run(w, "shear/1");
+    spdlog::set_default_logger(default_logger);
+    EXPECT_NE(log.str().find("trying the one before it"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find(fmt::format("resuming the shear at step {} ",
+                                         previous["steps_done"].get<std::uint64_t>())),
+              std::string::npos)
+        << log.str();
     const fs::path dir = w / stage("shear/1").key;
     for (const char* file : {"time_series.tsv", "segment.json", "snapshots/snapshot_000006.tsv"}) {
       EXPECT_EQ(util::read_text_file(straight / file), util::read_text_file(dir / file))

@@ -155,6 +155,19 @@ TEST_F(LayerSimulation, AStoppedShearResumesToTheFilesOfARunNeverStopped) {
   stop = false;
   EXPECT_THROW(simulate_layer(scene, dir / "stopped", options), LayerRunRefused);  // no --resume
   options.resume = true;
+  // A recorded scene.json that is no longer JSON is named, not a bare parse error.
+  const fs::path recorded_scene = dir / "stopped" / "scene.json";
+  const std::string scene_bytes = util::read_text_file(recorded_scene);
+  util::write_file_atomically(recorded_scene, scene_bytes.substr(0, scene_bytes.size() / 2));
+  try {
+    simulate_layer(scene, dir / "stopped", options);
+    ADD_FAILURE() << "a damaged scene.json was resumed";
+  } catch (const LayerRunRefused& e) {
+    EXPECT_NE(std::string(e.what()).find(recorded_scene.string() + " is damaged"),
+              std::string::npos)
+        << e.what();
+  }
+  util::write_file_atomically(recorded_scene, scene_bytes);
   options.threads = 2;
   const LayerSimulationSummary resumed = simulate_layer(scene, dir / "stopped", options);
   EXPECT_FALSE(resumed.consolidated_now);
