@@ -80,7 +80,12 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
              {pack}, dem_threads, r, "consolidate");
     // A segment's length sets its steps (stages/shear_stage.cpp).
     constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
-    const json shear_params = pick(c, layer::kShearPaths, kSegment);
+    json shear_params = pick(c, layer::kShearPaths, kSegment);
+    shear_params["outputs"].erase(layer::kOutputsNotOfTheShear);
+    json analyze_params = {{"analysis_version", gsx::network::kAnalysisVersion}};
+    if (c.at("outputs").at("vtk").get<bool>()) {
+      analyze_params["vtk"] = {{"lx", c.at("box").at("lx")}, {"lz", c.at("box").at("lz")}};
+    }
     std::vector<std::string> shear_keys;
     std::vector<std::string> analyze_keys;
     const std::size_t segments = shear_segment_count(c);
@@ -90,8 +95,7 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
       previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
                       "shear/" + std::to_string(k));
       shear_keys.push_back(previous);
-      json analyze_params = {{"analysis_version", gsx::network::kAnalysisVersion}};
-      analyze_keys.push_back(make(StageKind::analyze, std::move(analyze_params), {previous},
+      analyze_keys.push_back(make(StageKind::analyze, analyze_params, {previous},
                                   experiment.analyze_threads, r, "analyze/" + std::to_string(k)));
     }
     std::vector<std::string> events_inputs = shear_keys;

@@ -24,13 +24,17 @@ const Workdir& with_stage_directory(const Workdir& workdir) {
   return workdir;
 }
 
+// The report stage's figures to W/figures/ and its .pvd collections to W/vtk/ (their paths are
+// relative to W/vtk/).
 void copy_figures(const std::filesystem::path& stage_dir, const Manifest& manifest,
                   const Workdir& workdir) {
-  std::filesystem::create_directories(workdir.figures());
   for (const auto& artifact : manifest.artifacts) {
     const auto extension = std::filesystem::path(artifact.path).extension();
-    if (extension != ".svg" && extension != ".png") continue;
-    util::write_file_atomically(workdir.figures() / std::filesystem::path(artifact.path).filename(),
+    const bool figure = extension == ".svg" || extension == ".png";
+    if (!figure && extension != ".pvd") continue;
+    const auto to = figure ? workdir.figures() : workdir.vtk();
+    std::filesystem::create_directories(to);
+    util::write_file_atomically(to / std::filesystem::path(artifact.path).filename(),
                                 util::read_text_file(stage_dir / artifact.path));
   }
 }

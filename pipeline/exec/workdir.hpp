@@ -23,6 +23,7 @@ struct Workdir {
   std::filesystem::path stages() const { return root / "stages"; }
   std::filesystem::path stage(const std::string& key) const { return stages() / key; }
   std::filesystem::path figures() const { return root / "figures"; }
+  std::filesystem::path vtk() const { return root / "vtk"; }  // a .pvd per run (ParaView)
 };
 
 class WorkdirLocked : public std::runtime_error {

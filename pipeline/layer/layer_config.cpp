@@ -74,7 +74,8 @@ LayerConfig layer_config(const json& c) {
           shear(c),
           c.at("shear").at("displacement").get<double>(),
           c.at("shear").at("segment_displacement").get<double>(),
-          slip_sampling(c)};
+          slip_sampling(c),
+          c.at("outputs").at("vtk").get<bool>()};
 }
 
 }  // namespace gsx::layer

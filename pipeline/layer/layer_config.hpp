@@ -29,6 +29,8 @@ dem::ConsolidationParams consolidation(const nlohmann::json& configuration);
 
 inline constexpr std::array<std::string_view, 3> kShearPaths{"shear.velocity",
                                                              "shear.drive_stiffness", "outputs"};
+// Of kShearPaths' outputs, what the shear does not read: VTK files are the analyze stages'.
+inline constexpr std::string_view kOutputsNotOfTheShear = "vtk";
 dem::ShearParams shear(const nlohmann::json& configuration);
 
 // Snapshots through slips (outputs.slip_snapshot_interval, slip_trigger_drop, slip_snapshots):
@@ -49,6 +51,7 @@ struct LayerConfig {
   double displacement = 0;          // m, the whole shear (shear.displacement)
   double segment_displacement = 0;  // m, between checkpoints (shear.segment_displacement)
   SlipSampling slip_sampling;
+  bool vtk = true;  // outputs.vtk: VTK files of the snapshots (vtk/snapshot_vtk.hpp)
 };
 
 LayerConfig layer_config(const nlohmann::json& configuration);

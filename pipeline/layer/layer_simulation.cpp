@@ -1,5 +1,6 @@
 #include "layer/layer_simulation.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -10,6 +11,8 @@
 #include "layer/shear_run.hpp"
 #include "layer/time_series.hpp"
 #include "util/atomic_file.hpp"
+#include "vtk/snapshot_vtk.hpp"
+#include "vtk/vtk_polydata.hpp"
 
 namespace gsx::layer {
 namespace {
@@ -51,6 +54,29 @@ void claim_directory(const LayerScene& scene, const fs::path& dir,
     throw LayerRunRefused("cannot resume: " + scene_file.string() +
                           " differs from the scene given; resume with the same scene");
   }
+}
+
+// vtk/{particles,contacts,box}_<k>.vtp of every snapshot and snapshots.pvd, their time series
+// (times since the start of shear).
+void write_snapshot_vtk(const fs::path& dir, std::size_t snapshots, double time_origin,
+                        const dem::LayerSpec& spec) {
+  fs::create_directories(dir / "vtk");
+  std::vector<vtk::CollectionEntry> entries;
+  for (std::size_t k = 0; k < snapshots; ++k) {
+    const SnapshotData snapshot = read_snapshot(dir / "snapshots" / snapshot_name(k));
+    const double time = snapshot.time - time_origin;
+    const vtk::SnapshotVtk files =
+        vtk::snapshot_vtk(snapshot, time, vtk::layer_cell(snapshot, spec.length_x, spec.depth_z));
+    int part = 0;
+    for (const auto& [kind, text] :
+         {std::pair{"particles", &files.particles}, std::pair{"contacts", &files.contacts},
+          std::pair{"box", &files.box}}) {
+      const std::string name = fmt::format("vtk/{}_{:06}.vtp", kind, k);
+      util::write_file_atomically(dir / name, *text);
+      entries.push_back({time, part++, name});
+    }
+  }
+  util::write_file_atomically(dir / "snapshots.pvd", vtk::format_collection(entries));
 }
 
 // Packs and consolidates into consolidated.ckpt and consolidation.tsv. A stop abandons it.
@@ -114,6 +140,7 @@ LayerSimulationSummary simulate_layer(const LayerScene& scene, const fs::path& d
   ShearRunResult run = run_shear(dir, start, control, c.slip_sampling);
 
   run.layer.save(dir / "layer.ckpt");
+  if (c.vtk) write_snapshot_vtk(dir, run.snapshot_count, run.time_origin, c.spec);
   remove_resume_point(dir);
   summary.resumed = run.resumed;
   summary.resumed_at = run.resumed_at;

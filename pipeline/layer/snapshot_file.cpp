@@ -48,12 +48,13 @@ SnapshotData read_snapshot(const std::filesystem::path& path) {
   }
   data.position.resize(particles);
   data.radius.resize(particles);
+  data.body.resize(particles);
   data.velocity.assign(particles, {0, 0, 0});
   data.angular_velocity.assign(particles, {0, 0, 0});
   data.network.particle_count = particles;
   data.network.is_plate.resize(particles);
   for (std::size_t p = 0; p < particles; ++p) {
-    int body = 0;
+    int& body = data.body[p];
     in >> data.position[p][0] >> data.position[p][1] >> data.position[p][2] >> data.radius[p] >>
         body;
     if (version >= 2) {

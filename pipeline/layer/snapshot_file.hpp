@@ -26,6 +26,7 @@ struct SnapshotData {
   std::size_t grain_count = 0;
   std::vector<std::array<double, 3>> position;
   std::vector<double> radius;
+  std::vector<int> body;                                // -1 gouge, 0 bottom plate, 1 top plate
   std::vector<std::array<double, 3>> velocity;          // zero in a version 1 file
   std::vector<std::array<double, 3>> angular_velocity;  // zero in a version 1 file
   std::vector<double> overlap;  // per contact, as network.contacts; zero in a version 1 file

@@ -28,6 +28,7 @@ struct Scene {
   double timestep = 0;      // s
   double duration = 0;      // s
   double output_every = 0;  // s; 0 when absent (then only the first and last states)
+  bool output_vtk = true;   // output.vtk: VTK files of every output and particles.pvd
   double skin = 0;          // m; 0: the engine's default (0.1 x largest diameter)
 
   std::uint64_t steps() const;            // duration / timestep, rounded to nearest

@@ -212,11 +212,14 @@ struct Parser {
 
   void output(const json& value, const std::string& path) {
     if (!in.object(value, path)) return;
-    in.no_unknown_keys(value, path, {"every"});
-    if (const json* e = in.member(value, path, "every", true)) {
+    in.no_unknown_keys(value, path, {"every", "vtk"});
+    if (const json* e = in.member(value, path, "every", false)) {
       const auto v = in.quantity(*e, child(path, "every"), "s");
       if (v && !(*v > 0)) in.problem(child(path, "every"), "must be > 0");
       if (v) scene.output_every = *v;
+    }
+    if (const json* vtk = in.member(value, path, "vtk", false)) {
+      if (const auto v = in.boolean(*vtk, child(path, "vtk"))) scene.output_vtk = *v;
     }
   }
 

@@ -20,7 +20,7 @@ SceneRunSummary run_explicit_scene(const Scene& scene, const std::string& source
   if (!problems.empty()) throw InvalidScene(source, problems);
   check_state_sound(world);
   std::filesystem::create_directories(directory);
-  SceneOutput output(directory);
+  SceneOutput output(directory, scene.output_vtk);
   SceneRunSummary summary;
   summary.steps = scene.steps();
   summary.threads = world.threads();

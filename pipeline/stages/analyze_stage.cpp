@@ -1,10 +1,12 @@
 // analyze: the contact network of every snapshot of one shear segment (gsx::network): per
 // snapshot b-bar, b_max, quantiles, z-bar, rattlers, components, mean path, PE and the cCDF of b;
-// per particle b, z and PE in particles/<snapshot>.tsv. Betweenness is the normalised one of
+// per particle b, z and PE in particles/<snapshot>.tsv; with params.vtk, VTK files of every
+// snapshot in vtk/ (vtk/snapshot_vtk.hpp). Betweenness is the normalised one of
 // networkx (unordered pairs, divided by (N-1)(N-2)/2).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <gsx/network/measures.hpp>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 #include "util/tsv.hpp"
+#include "vtk/snapshot_vtk.hpp"
 
 namespace gsx::stages {
 namespace {
@@ -43,6 +46,37 @@ std::string particle_rows(const layer::SnapshotData& snapshot,
                         std::to_string(m.z[node]), m.pe.empty() ? "" : tsv_number(m.pe[node])});
   }
   return text;
+}
+
+// b, z and PE per particle of the snapshot (NaN, -1 and NaN on plate grains), for the VTK files.
+vtk::ParticleMeasures particle_measures(const layer::SnapshotData& snapshot,
+                                        const network::SnapshotAnalysis& analysis,
+                                        std::span<const network::ParticleId> particle_of_node) {
+  const std::size_t n = snapshot.position.size();
+  const auto& m = analysis.particles;
+  vtk::ParticleMeasures measures{
+      std::vector<double>(n, std::nan("")), std::vector<int>(n, -1),
+      m.pe.empty() ? std::vector<double>() : std::vector<double>(n, std::nan(""))};
+  for (std::size_t node = 0; node < m.b.size(); ++node) {
+    const auto p = particle_of_node[node];
+    measures.b[p] = m.b[node];
+    measures.z[p] = static_cast<int>(m.z[node]);
+    if (!m.pe.empty()) measures.pe[p] = m.pe[node];
+  }
+  return measures;
+}
+
+// vtk/{particles,contacts,box}_<k>.vtp of one snapshot (vtk/snapshot_vtk.hpp).
+void write_vtk(StageContext& context, const json& box, std::size_t index,
+               const layer::SnapshotData& snapshot, double time,
+               const vtk::ParticleMeasures& measures) {
+  const vtk::SnapshotVtk files = vtk::snapshot_vtk(
+      snapshot, time,
+      vtk::layer_cell(snapshot, box.at("lx").get<double>(), box.at("lz").get<double>()), &measures);
+  std::filesystem::create_directories(context.directory() / "vtk");
+  context.write_artifact(fmt::format("vtk/particles_{:06}.vtp", index), files.particles);
+  context.write_artifact(fmt::format("vtk/contacts_{:06}.vtp", index), files.contacts);
+  context.write_artifact(fmt::format("vtk/box_{:06}.vtp", index), files.box);
 }
 
 }  // namespace
@@ -80,6 +114,11 @@ void run_analyze_stage(StageContext& context) {
     const std::string rows = particle_rows(snapshot, analysis, graph.particle_of_node());
     std::filesystem::create_directories(context.directory() / "particles");
     context.write_artifact(name, rows);
+    if (context.params().contains("vtk")) {
+      write_vtk(context, context.params().at("vtk"), first + k, snapshot,
+                snapshot.time - shear_start,
+                particle_measures(snapshot, analysis, graph.particle_of_node()));
+    }
     particle_index += util::tsv_line(
         {std::to_string(first + k), name, util::sha256_hex(rows), std::to_string(s.nodes)});
     context.report_progress(static_cast<double>(k + 1) / static_cast<double>(names.size()),

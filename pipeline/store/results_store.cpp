@@ -121,6 +121,11 @@ ResultsStore ResultsStore::open_read_only(const std::filesystem::path& path, boo
   if (!std::filesystem::exists(path)) {
     throw SqliteError("no results database at " + path.string());
   }
+  // Commits a killed run left in the write-ahead log are not in the file itself: an immutable read
+  // would not see them.
+  std::error_code no_log;
+  const auto log_bytes = std::filesystem::file_size(path.string() + "-wal", no_log);
+  if (!no_log && log_bytes > 0) unchanging = false;
   Database db(path, unchanging ? Database::Mode::read_only_unchanging : Database::Mode::read_only);
   if (db.user_version() > current_schema_version()) {
     throw SqliteError("the database at " + path.string() + " is newer than this gsx");

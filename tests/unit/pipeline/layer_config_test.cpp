@@ -75,6 +75,7 @@ TEST(LayerConfig, ThePlanGivesEachDemStageExactlyItsDeclaredPaths) {
     }
     if (stage.kind == dag::StageKind::shear) {
       json expected = picked(c, kShearPaths);
+      expected["outputs"].erase(kOutputsNotOfTheShear);
       expected["shear"]["segment_displacement"] = c["shear"]["segment_displacement"];
       expected["segment"] = stage.params["segment"];
       EXPECT_EQ(stage.params, expected);

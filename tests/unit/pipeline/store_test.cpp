@@ -51,6 +51,25 @@ TEST_F(StoreTest, RefusesADatabaseFromANewerGsx) {
   EXPECT_THROW(ResultsStore::open_for_writing(dir_ / "gsx.sqlite"), SqliteError);
 }
 
+// A run killed while the database was open leaves its last commits in gsx.sqlite-wal. A read of
+// the unchanging file (immutable, as status and query read) would not see them: it reads through
+// the write-ahead log instead.
+TEST_F(StoreTest, AReadSeesCommitsLeftInTheWriteAheadLogOfAKilledRun) {
+  auto writer = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  writer.database().execute("PRAGMA wal_autocheckpoint = 0");
+  writer.database().execute(
+      "INSERT INTO experiments (name, experiment_hash, canonical_json, source, first_run_at, "
+      "last_run_at) VALUES ('e', 'h', '{}', 's', 't', 't')");
+  // The files as a SIGKILL leaves them: the database and its log, the writer gone.
+  const fs::path killed = dir_ / "killed";
+  fs::create_directories(killed);
+  fs::copy_file(dir_ / "gsx.sqlite", killed / "gsx.sqlite");
+  fs::copy_file(dir_ / "gsx.sqlite-wal", killed / "gsx.sqlite-wal");
+  ASSERT_GT(fs::file_size(killed / "gsx.sqlite-wal"), 0u);
+  auto reader = ResultsStore::open_read_only(killed / "gsx.sqlite", /*unchanging=*/true);
+  EXPECT_EQ(count(reader.database(), "SELECT count(*) FROM experiments"), 1);
+}
+
 TEST_F(StoreTest, RecordsRunsWithTheirFilterColumnsAndSharedStages) {
   nlohmann::json d = testing::small_experiment();
   d["sweep"] = {{"loading.confining_stress", {"1 MPa", "10 MPa"}}};
