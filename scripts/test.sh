@@ -6,11 +6,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
-scripts/install-deps.sh
+scripts/install-deps.sh --tests
 scripts/build.sh "$preset"
 if ! scripts/slurm-local.sh status >/dev/null 2>&1; then
   scripts/slurm-local.sh start
   trap 'scripts/slurm-local.sh stop' EXIT
 fi
 export GSX_REQUIRE_SLURM=1  # the SLURM tests fail instead of skipping without a cluster
+export GSX_REQUIRE_LIGGGHTS=1  # and the LIGGGHTS ones without liggghts (installed above)
 ctest --preset "$preset" -j "$(nproc)"

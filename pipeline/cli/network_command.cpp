@@ -1,12 +1,17 @@
 // `gsx network --contacts CONTACTS.csv [--particles PARTICLES.csv | --nodes N] --out DIR`, or
 // `gsx network --snapshot SNAPSHOT.tsv --out DIR` (a gsx layer snapshot, layer/snapshot_file.hpp):
 // analyses one contact network given as files (from gsx or any other DEM code) and writes
-// DIR/particles.csv and DIR/summary.json (docs/network.md). Bad input: file, line and reason,
-// exit code kBadInput, nothing written.
+// DIR/particles.csv and DIR/summary.json (docs/network.md). LIGGGHTS' own dumps
+// (network_io/liggghts_dump.hpp) are recognised by their ITEM: lines: every timestep is analysed
+// into DIR/step_<N>/. Bad input: file, line and reason, exit code kBadInput, nothing written.
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -14,6 +19,7 @@
 #include "gsx/network/measures.hpp"
 #include "layer/snapshot_file.hpp"
 #include "network_io/input_error.hpp"
+#include "network_io/liggghts_dump.hpp"
 #include "network_io/network_outputs.hpp"
 #include "network_io/snapshot_files.hpp"
 
@@ -28,6 +34,12 @@ struct NetworkArguments {
   std::string out;
   int threads = 0;
   std::size_t sampled_sources = 0;
+  // LIGGGHTS dumps
+  std::vector<int> gouge_types;
+  std::string compute_keywords;
+  std::string liggghts_input;
+  std::string material;
+  std::optional<std::uint64_t> timestep;
 };
 
 // A gsx snapshot as the files `--contacts`/`--particles` would give: ids are its line order.
@@ -45,7 +57,104 @@ network_io::SnapshotFiles read_gsx_snapshot(const std::string& path) {
   return files;
 }
 
+// "YOUNGS,POISSON" in SI (Pa, 1): the grains' material, for k_n and k_t.
+dem::Material parse_material(const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    std::size_t used = 0;
+    const double youngs = std::stod(text.substr(0, comma), &used);
+    const double poisson = std::stod(text.substr(comma + 1));
+    if (comma == std::string::npos || !(youngs > 0) || !(poisson > -1 && poisson < 0.5)) throw 0;
+    return {youngs, poisson, 0.0};
+  } catch (...) {
+    throw UserError(fmt::format("--material \"{}\": expected YOUNGS_MODULUS,POISSON_RATIO in SI, "
+                                "e.g. 65e9,0.25",
+                                text),
+                    kUsage);
+  }
+}
+
+// The analysis of one network into `out`, and its line on stdout.
+void analyse(const network_io::SnapshotFiles& files, const NetworkArguments& args,
+             const std::filesystem::path& out, const std::string& prefix);
+
+// LIGGGHTS dumps: every timestep found in both files (or the one asked for) into
+// DIR/step_<N>/. Everything is read and checked before anything is written.
+void run_liggghts_network(const NetworkArguments& args) {
+  if (args.gouge_types.empty()) {
+    throw UserError("gsx network: LIGGGHTS dumps need --gouge-types (the atom types of the gouge)",
+                    kUsage);
+  }
+  std::vector<std::string> keywords;
+  if (!args.compute_keywords.empty()) {
+    std::istringstream in(args.compute_keywords);
+    for (std::string k; in >> k;) keywords.push_back(k);
+  } else if (!args.liggghts_input.empty()) {
+    try {
+      keywords = network_io::pair_gran_local_keywords(args.liggghts_input);
+    } catch (const std::invalid_argument& e) {
+      throw UserError(e.what(), kBadInput);
+    }
+  } else {
+    throw UserError(
+        "gsx network: a pair/gran/local dump names its columns only c_ID[k]; give the compute's "
+        "keywords (--compute-keywords \"id force delta\") or its input script (--liggghts-input)",
+        kUsage);
+  }
+  network_io::LiggghtsSnapshotOptions options{args.gouge_types, std::nullopt};
+  if (!args.material.empty()) options.material = parse_material(args.material);
+  std::vector<std::pair<std::uint64_t, network_io::SnapshotFiles>> steps;
+  try {
+    const auto atoms = network_io::read_dump(*args.particles);
+    const auto contacts = network_io::read_dump(args.contacts);
+    network_io::PairGranLocalColumns layout;
+    try {
+      layout = network_io::pair_gran_local_columns(keywords, contacts.front().columns.size());
+    } catch (const std::invalid_argument& e) {
+      throw UserError(fmt::format("{}: {}", args.contacts, e.what()), kBadInput);
+    }
+    if (!layout.delta || !options.material || !(layout.force || layout.force_normal)) {
+      spdlog::warn(
+          "no potential energy: it needs delta and force (or force_normal) among the keywords "
+          "and --material");
+    }
+    for (const auto& c : contacts) {
+      if (args.timestep && c.timestep != *args.timestep) continue;
+      const auto a = std::find_if(atoms.begin(), atoms.end(),
+                                  [&](const auto& f) { return f.timestep == c.timestep; });
+      if (a == atoms.end()) {
+        spdlog::warn("timestep {} of {} is not in {}: left out", c.timestep, args.contacts,
+                     *args.particles);
+        continue;
+      }
+      steps.emplace_back(c.timestep, network_io::liggghts_snapshot(*a, *args.particles, c,
+                                                                   args.contacts, layout, options));
+    }
+  } catch (const network_io::InputError& e) {
+    throw UserError(e.what(), kBadInput);
+  }
+  if (steps.empty()) {
+    throw UserError(args.timestep ? fmt::format("timestep {} is not in both dumps", *args.timestep)
+                                  : std::string("the two dumps share no timestep"),
+                    kBadInput);
+  }
+  for (const auto& [step, files] : steps) {
+    analyse(files, args, std::filesystem::path(args.out) / fmt::format("step_{}", step),
+            fmt::format("step {}: ", step));
+  }
+}
+
 void run_network(const NetworkArguments& args) {
+  if (!args.contacts.empty() && network_io::is_dump_file(args.contacts)) {
+    if (!args.particles || !network_io::is_dump_file(*args.particles)) {
+      throw UserError(
+          "gsx network: a LIGGGHTS contacts dump needs --particles ATOMS.dump (a dump "
+          "custom with id type x y z radius)",
+          kUsage);
+    }
+    run_liggghts_network(args);
+    return;
+  }
   network_io::SnapshotFiles files;
   if (!args.snapshot.empty()) {
     files = read_gsx_snapshot(args.snapshot);
@@ -56,6 +165,11 @@ void run_network(const NetworkArguments& args) {
       throw UserError(e.what(), kBadInput);
     }
   }
+  analyse(files, args, args.out, "");
+}
+
+void analyse(const network_io::SnapshotFiles& files, const NetworkArguments& args,
+             const std::filesystem::path& out, const std::string& prefix) {
   const auto graph = network::ContactGraph::from_snapshot(files.snapshot);
   const network::BetweennessOptions threads{.threads = args.threads};
   const network::Betweenness b =
@@ -65,13 +179,14 @@ void run_network(const NetworkArguments& args) {
                 graph, {.sources = args.sampled_sources, .betweenness = threads})
                 .estimate;
   const network::SnapshotAnalysis analysis = network::summarize(files.snapshot, graph, b);
-  network_io::write_network_outputs(args.out, files, graph, analysis);
+  network_io::write_network_outputs(out, files, graph, analysis);
   const auto& s = analysis.summary;
-  fmt::print("{} nodes, {} contacts, {} components: b_mean {:.6g}, b_max {:.6g}, z_mean {:.4g}{}\n",
-             s.nodes, s.contacts, s.components, s.b_mean, s.b_max, s.z_mean,
-             args.sampled_sources == 0
-                 ? ""
-                 : fmt::format(" (b sampled from {} sources)", args.sampled_sources));
+  fmt::print(
+      "{}{} nodes, {} contacts, {} components: b_mean {:.6g}, b_max {:.6g}, z_mean {:.4g}{}\n",
+      prefix, s.nodes, s.contacts, s.components, s.b_mean, s.b_max, s.z_mean,
+      args.sampled_sources == 0
+          ? ""
+          : fmt::format(" (b sampled from {} sources)", args.sampled_sources));
 }
 
 }  // namespace
@@ -87,10 +202,12 @@ void add_network_command(CLI::App& app, int& exit_code) {
       "A gsx layer snapshot (snapshots/snapshot_<k>.tsv of a shear stage or gsx simulate)");
   auto* contacts =
       command->add_option("--contacts", args->contacts,
-                          "CSV with header i,j[,fn,ft,kn,kt]: one contact per line, 0-based ids");
+                          "CSV with header i,j[,fn,ft,kn,kt]: one contact per line, 0-based ids; "
+                          "or a LIGGGHTS dump local of compute pair/gran/local");
   snapshot->excludes(contacts);
   auto* particles = command->add_option("--particles", args->particles,
-                                        "CSV with header id[,plate]: the particles (nodes)");
+                                        "CSV with header id[,plate]: the particles (nodes); or a "
+                                        "LIGGGHTS dump custom (id type x y z radius)");
   // At most as many as an experiment's particles.count: a wrong N is refused here rather than
   // by an allocation of hundreds of GB.
   auto* nodes =
@@ -103,6 +220,17 @@ void add_network_command(CLI::App& app, int& exit_code) {
   nodes->excludes(snapshot);
   command->add_option("--out", args->out, "Output directory (particles.csv, summary.json)")
       ->required();
+  command->add_option("--gouge-types", args->gouge_types,
+                      "LIGGGHTS dumps: the atom types of the gouge (others are plates, walls)");
+  command->add_option("--compute-keywords", args->compute_keywords,
+                      "LIGGGHTS dumps: the keywords of the compute pair/gran/local dumped, e.g. "
+                      "\"id force delta\"");
+  command->add_option("--liggghts-input", args->liggghts_input,
+                      "LIGGGHTS dumps: the input script, to read the compute's keywords from");
+  command->add_option("--material", args->material,
+                      "LIGGGHTS dumps: YOUNGS_MODULUS,POISSON_RATIO (SI) of the grains, for k_n, "
+                      "k_t and the PE");
+  command->add_option("--timestep", args->timestep, "LIGGGHTS dumps: analyse this timestep only");
   command->add_option("--threads", args->threads, "Threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--sample-sources", args->sampled_sources,

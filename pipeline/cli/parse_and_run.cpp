@@ -25,6 +25,7 @@ int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_code) {
   remember_command_line(argc, argv);
   try {
     set_log_verbosity(LogVerbosity::from_environment);
+    set_up_logging();  // to stderr: stdout is for results (query rows, summaries)
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every other parse error (an unknown option, a missing file

@@ -1,0 +1,159 @@
+"""`gsx network` on LIGGGHTS' own dumps, against networkx on the same dumps.
+
+    GSX_BINARY=build/release/pipeline/gsx /usr/bin/python3 tests/integration/liggghts_dumps_test.py -v
+
+Debian's LIGGGHTS runs tests/integration/liggghts/settled_grains.in (about 300 grains settled on
+a frozen floor of type-2 grains, a few seconds) and dumps the atoms (dump custom) and the
+contacts (dump local of compute pair/gran/local "id force delta") at three timesteps. gsx reads
+them as they are; this test reads them itself and checks, at every timestep: the contacts
+between gouge grains, z and networkx's betweenness_centrality(normalized=True) of every grain,
+and the potential energy from the force vectors, the line between the centres and Hertz's
+k_n, k_t (eqs. 5-6). Skipped without liggghts on PATH, failed instead with GSX_REQUIRE_LIGGGHTS=1.
+"""
+
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+from pathlib import Path
+
+import networkx as nx
+
+HERE = Path(__file__).resolve().parent
+INPUT = HERE / "liggghts" / "settled_grains.in"
+YOUNGS, POISSON = 1e8, 0.25  # the input script's material
+
+
+def read_dump(path: Path) -> dict:
+    """timestep -> (column names, rows of floats, periodic flags, box bounds)."""
+    frames, lines = {}, path.read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        assert lines[k] == "ITEM: TIMESTEP", (path, k, lines[k])
+        step, count = int(lines[k + 1]), int(lines[k + 3])
+        flags = lines[k + 4].split()[3:]
+        bounds = [tuple(map(float, lines[k + 5 + a].split())) for a in range(3)]
+        columns = lines[k + 8].split()[2:]
+        rows = [list(map(float, line.split())) for line in lines[k + 9:k + 9 + count]]
+        frames[step] = (columns, rows, [f == "pp" for f in flags], bounds)
+        k += 9 + count
+    return frames
+
+
+def expected_network(atoms, contacts) -> tuple:
+    """The gouge graph, each grain's PE and the gouge-gouge contact count, from the dumps."""
+    columns, rows, periodic, bounds = atoms
+    c = {name: columns.index(name) for name in ("id", "type", "x", "y", "z", "radius")}
+    grain = {int(r[c["id"]]): r for r in rows}
+    gouge = {i for i, r in grain.items() if int(r[c["type"]]) == 1}
+    youngs = 1 / (2 * (1 - POISSON ** 2) / YOUNGS)
+    shear = 1 / (2 * 2 * (2 - POISSON) * (1 + POISSON) / YOUNGS)
+    graph = nx.Graph()
+    graph.add_nodes_from(gouge)
+    pe = {i: 0.0 for i in gouge}
+    for row in contacts[1]:
+        i, j, fx, fy, fz, delta = int(row[0]), int(row[1]), row[3], row[4], row[5], row[6]
+        if delta <= 0 or (i not in gouge and j not in gouge):
+            continue
+        d = []
+        for a, axis in enumerate("xyz"):
+            s = grain[j][c[axis]] - grain[i][c[axis]]
+            if periodic[a]:
+                length = bounds[a][1] - bounds[a][0]
+                s -= length * round(s / length)
+            d.append(s)
+        distance = math.sqrt(sum(x * x for x in d))
+        along = (fx * d[0] + fy * d[1] + fz * d[2]) / distance
+        fn = abs(along)
+        ft = math.sqrt(max(0.0, fx * fx + fy * fy + fz * fz - along * along))
+        ri, rj = grain[i][c["radius"]], grain[j][c["radius"]]
+        root = math.sqrt(ri * rj / (ri + rj) * delta)
+        kn, kt = 4 / 3 * youngs * root, 8 * shear * root
+        energy = 0.5 * (fn * fn / kn + ft * ft / kt)
+        for end in (i, j):
+            if end in gouge:
+                pe[end] += energy
+        if i in gouge and j in gouge:
+            graph.add_edge(i, j)
+    return graph, pe
+
+
+class LiggghtsDumps(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls) -> None:
+        cls.gsx = os.environ.get("GSX_BINARY")
+        if not cls.gsx:
+            raise unittest.SkipTest("GSX_BINARY (the gsx executable) is not set")
+        if shutil.which("liggghts") is None:
+            if os.environ.get("GSX_REQUIRE_LIGGGHTS") == "1":
+                raise AssertionError("liggghts is not on PATH (scripts/install-deps.sh --tests)")
+            raise unittest.SkipTest("liggghts is not on PATH")
+        cls.tmp = tempfile.TemporaryDirectory(prefix="gsx_liggghts_")
+        cls.dir = Path(cls.tmp.name)
+        subprocess.run(["liggghts", "-in", str(INPUT), "-log", "none", "-echo", "none"],
+                       cwd=cls.dir, check=True, capture_output=True)
+        cls.atoms = read_dump(cls.dir / "atoms.dump")
+        cls.contacts = read_dump(cls.dir / "contacts.dump")
+
+    @classmethod
+    def tearDownClass(cls) -> None:
+        cls.tmp.cleanup()
+
+    def network(self, *extra: str) -> subprocess.CompletedProcess:
+        return subprocess.run(
+            [self.gsx, "network", "--contacts", str(self.dir / "contacts.dump"), "--particles",
+             str(self.dir / "atoms.dump"), "--gouge-types", "1", *extra],
+            capture_output=True, text=True)
+
+    def test_every_timestep_gives_networkx_b_z_and_the_pe_of_the_forces(self) -> None:
+        out = self.dir / "net"
+        result = self.network("--liggghts-input", str(INPUT), "--material",
+                              f"{YOUNGS},{POISSON}", "--out", str(out))
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertEqual(len(self.contacts), 3)
+        for step in self.contacts:
+            graph, pe = expected_network(self.atoms[step], self.contacts[step])
+            self.assertGreater(graph.number_of_edges(), 400)
+            summary = json.loads((out / f"step_{step}" / "summary.json").read_text())
+            self.assertEqual(summary["nodes"], graph.number_of_nodes())
+            self.assertEqual(summary["contacts"], graph.number_of_edges())
+            b = nx.betweenness_centrality(graph, normalized=True)
+            with open(out / f"step_{step}" / "particles.csv", newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual(sorted(int(r["id"]) for r in rows), sorted(graph.nodes))
+            for r in rows:
+                i = int(r["id"])  # LIGGGHTS' own atom id
+                self.assertAlmostEqual(float(r["b"]), b[i], delta=1e-12, msg=f"b of atom {i}")
+                self.assertEqual(int(r["z"]), graph.degree[i], f"z of atom {i}")
+                self.assertAlmostEqual(float(r["pe"]), pe[i], delta=1e-9 * max(pe[i], 1e-30),
+                                       msg=f"pe of atom {i}")
+
+    def test_keywords_given_on_the_command_line_pick_one_timestep(self) -> None:
+        out = self.dir / "one"
+        step = sorted(self.contacts)[1]
+        result = self.network("--compute-keywords", "id force delta", "--timestep", str(step),
+                              "--out", str(out))
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertEqual([p.name for p in out.iterdir()], [f"step_{step}"])
+        self.assertIn("no potential energy", result.stderr)  # no --material
+        header = (out / f"step_{step}" / "particles.csv").read_text().splitlines()[0]
+        self.assertEqual(header, "id,b,z")
+
+    def test_keywords_that_do_not_fit_the_columns_are_refused_writing_nothing(self) -> None:
+        out = self.dir / "refused"
+        result = self.network("--compute-keywords", "id force", "--out", str(out))
+        self.assertEqual(result.returncode, 3, result.stdout + result.stderr)
+        self.assertIn("make 6 columns, the dump has 7", result.stderr)
+        self.assertFalse(out.exists())
+        result = self.network("--out", str(out))
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertIn("--compute-keywords", result.stderr)
+        self.assertFalse(out.exists())
+
+
+if __name__ == "__main__":
+    unittest.main()
