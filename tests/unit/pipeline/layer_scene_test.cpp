@@ -139,6 +139,17 @@ TEST_F(LayerSimulation, AStoppedShearResumesToTheFilesOfARunNeverStopped) {
   options.threads = 1;
   const LayerSimulationSummary straight = simulate_layer(scene, dir / "straight", options);
   EXPECT_EQ(straight.shear_steps, 44444u);  // 60 um at 50 mm/s, 27 ns steps
+  // The snapshots for ParaView: three parts each in snapshots.pvd (docs/formats.md).
+  const std::string pvd = util::read_text_file(dir / "straight" / "snapshots.pvd");
+  std::size_t datasets = 0;
+  for (auto at = pvd.find("<DataSet "); at != std::string::npos;
+       at = pvd.find("<DataSet ", at + 1)) {
+    ++datasets;
+  }
+  const json summary = json::parse(util::read_text_file(dir / "straight" / "summary.json"));
+  EXPECT_GT(summary["snapshots"].get<std::size_t>(), 0u);
+  EXPECT_EQ(datasets, 3 * summary["snapshots"].get<std::size_t>());
+  EXPECT_TRUE(fs::exists(dir / "straight" / "vtk" / "contacts_000000.vtp"));
 
   // Stopped as soon as its shear has begun: the driver saves a resume point after its first
   // chunk of steps and throws.
