@@ -36,9 +36,10 @@ add_test(NAME VtkFiles.ReadByVtk
 set_tests_properties(VtkFiles.ReadByVtk PROPERTIES LABELS integration TIMEOUT 300
   FIXTURES_REQUIRED tiny_layer_workdir ENVIRONMENT "${GSX_PYTHON_TEST_ENVIRONMENT}")
 
-# gsx network on Debian's LIGGGHTS' own dumps against networkx on the same dumps (liggghts and
+# gsx network on Debian's LIGGGHTS' own dumps against networkx on the same dumps, and the tiny
+# layer exported to LIGGGHTS and sheared there against gsx's shear of it (liggghts and
 # python3-networkx from scripts/install-deps.sh --tests; GSX_REQUIRE_LIGGGHTS=1 fails without).
 add_test(NAME LiggghtsDumps.AgainstNetworkx
          COMMAND ${GSX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/liggghts_dumps_test.py -v)
 set_tests_properties(LiggghtsDumps.AgainstNetworkx PROPERTIES LABELS integration TIMEOUT 300
-  ENVIRONMENT "${GSX_PYTHON_TEST_ENVIRONMENT}")
+  FIXTURES_REQUIRED tiny_layer_workdir ENVIRONMENT "${GSX_PYTHON_TEST_ENVIRONMENT}")

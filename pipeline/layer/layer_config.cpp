@@ -68,14 +68,11 @@ SlipSampling slip_sampling(const json& c) {
 }
 
 LayerConfig layer_config(const json& c) {
-  return {packing(c),
-          loading(c),
-          consolidation(c),
-          shear(c),
+  return {packing(c), loading(c), consolidation(c), shear(c),
           c.at("shear").at("displacement").get<double>(),
-          c.at("shear").at("segment_displacement").get<double>(),
-          slip_sampling(c),
-          c.at("outputs").at("vtk").get<bool>()};
+          c.at("shear").at("segment_displacement").get<double>(), slip_sampling(c),
+          // A configuration an older gsx recorded (gsx export reads them) has no vtk.
+          c.at("outputs").value("vtk", true)};
 }
 
 }  // namespace gsx::layer

@@ -41,7 +41,9 @@ struct Progress {
   std::size_t first_snapshot = 0;
   std::size_t snapshots = 0;
   double time_origin = 0;
-  json slip_recorder;  // its detector, stride and queue (resume.json's "slip_recorder")
+  SlipDetectorState slip_detector;           // the recorder's, and
+  SlipRecorder::Strides slip_strides;        // its strides and
+  std::deque<QueuedSnapshot> slip_queue;     // its queued snapshots
   std::vector<std::string> snapshot_sha256;  // of the snapshots written, in order
 };
 
@@ -58,25 +60,32 @@ std::string damage(const fs::path& dir, const json& r) {
   if (!r.contains("rows_sha256") || !r.contains("snapshot_sha256")) {
     return "it predates checksums";
   }
-  const auto rows_bytes = r["rows_bytes"].get<std::uintmax_t>();
-  if (prefix_sha256(dir / "time_series.tsv", rows_bytes) != r["rows_sha256"].get<std::string>()) {
+  const auto rows_bytes = r.at("rows_bytes").get<std::uintmax_t>();
+  if (prefix_sha256(dir / "time_series.tsv", rows_bytes) !=
+      r.at("rows_sha256").get<std::string>()) {
     return "time_series.tsv differs from what it recorded";
   }
-  const auto first = r["first_snapshot"].get<std::size_t>();
-  const auto& hashes = r["snapshot_sha256"];
+  const auto first = r.at("first_snapshot").get<std::size_t>();
+  const auto& hashes = r.at("snapshot_sha256");
   for (std::size_t k = 0; k < hashes.size(); ++k) {
     const fs::path file = dir / "snapshots" / snapshot_name(first + k);
     if (!fs::exists(file) || util::sha256_file(file) != hashes[k].get<std::string>()) {
       return "snapshots/" + file.filename().string() + " differs from what it recorded";
     }
   }
-  const json& slips = r["slip_recorder"];
-  const fs::path queue = dir / slips["queue_file"].get<std::string>();
-  if (!fs::exists(queue) || util::sha256_file(queue) != slips["queue_sha256"].get<std::string>()) {
+  const json& slips = r.at("slip_recorder");
+  const fs::path queue = dir / slips.at("queue_file").get<std::string>();
+  if (!fs::exists(queue) ||
+      util::sha256_file(queue) != slips.at("queue_sha256").get<std::string>()) {
     return queue.filename().string() + " differs from what it recorded";
   }
   return "";
 }
+
+class QueueDamaged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // The slip recorder's queue beside a checkpoint: the snapshots' texts one after the other in
 // `<checkpoint>.queue`, their steps and lengths in resume.json.
@@ -99,7 +108,7 @@ std::deque<QueuedSnapshot> load_queue(const json& index, const fs::path& file) {
   for (const json& q : index) {
     const auto bytes = q.at("bytes").get<std::size_t>();
     if (offset + bytes > texts.size()) {
-      throw std::runtime_error(file.string() + ": shorter than its resume point says");
+      throw QueueDamaged(file.string() + ": shorter than its resume point says");
     }
     queue.push_back({q.at("step").get<std::uint64_t>(), q.at("regular").get<bool>(),
                      texts.substr(offset, bytes)});
@@ -108,12 +117,32 @@ std::deque<QueuedSnapshot> load_queue(const json& index, const fs::path& file) {
   return queue;
 }
 
-// The resume point recorded in `record_file`, or nullopt with the reason it cannot be used.
+// The resume point recorded in `record_file`, or the reason it cannot be used.
 struct ResumePoint {
   json record;
+  Progress progress;
   std::optional<dem::ShearedLayer> layer;
   std::string problem;  // "" when usable
 };
+
+// Everything a resume point records, read with at(): a field missing or of the wrong type is
+// damage (a json::exception), like a checksum that does not match.
+Progress progress_of(const json& r, const fs::path& dir) {
+  Progress p;
+  p.steps_done = r.at("steps_done").get<std::uint64_t>();
+  p.steps = r.at("steps").get<std::uint64_t>();
+  p.first_snapshot = r.at("first_snapshot").get<std::size_t>();
+  p.snapshots = r.at("snapshots").get<std::size_t>();
+  p.time_origin = r.at("time_origin").get<double>();
+  const json& slips = r.at("slip_recorder");
+  p.slip_detector = slip_detector_from_json(slips.at("detector"));
+  const json& strides = slips.at("strides");
+  p.slip_strides = {strides.at("slip").get<std::uint64_t>(),
+                    strides.at("tail").get<std::uint64_t>()};
+  p.slip_queue = load_queue(slips.at("queue"), dir / slips.at("queue_file").get<std::string>());
+  p.snapshot_sha256 = r.at("snapshot_sha256").get<std::vector<std::string>>();
+  return p;
+}
 
 ResumePoint read_resume_point(const fs::path& dir, const fs::path& record_file, int threads) {
   ResumePoint point;
@@ -121,12 +150,15 @@ ResumePoint read_resume_point(const fs::path& dir, const fs::path& record_file, 
     point.record = json::parse(util::read_text_file(record_file));
     point.problem = damage(dir, point.record);
     if (point.problem.empty()) {
+      point.progress = progress_of(point.record, dir);
       point.layer.emplace(
           dem::ShearedLayer::load(dir / point.record.at("checkpoint").get<std::string>(), threads));
     }
   } catch (const json::exception& e) {
     point.problem = record_file.filename().string() + " is damaged (" + e.what() + ")";
   } catch (const dem::CheckpointError& e) {
+    point.problem = e.what();
+  } catch (const QueueDamaged& e) {
     point.problem = e.what();
   }
   return point;
@@ -161,17 +193,10 @@ std::optional<ShearStart> resume(const fs::path& dir, const ShearRunControl& con
     return std::nullopt;
   }
   const json& r = usable->record;
-  progress.snapshot_sha256 = r["snapshot_sha256"].get<std::vector<std::string>>();
-  progress.steps_done = r["steps_done"].get<std::uint64_t>();
-  progress.steps = r["steps"].get<std::uint64_t>();
-  progress.first_snapshot = r["first_snapshot"].get<std::size_t>();
-  progress.snapshots = r["snapshots"].get<std::size_t>();
-  progress.time_origin = r["time_origin"].get<double>();
-  progress.slip_recorder = r["slip_recorder"];
+  progress = std::move(usable->progress);
   ShearStart state{std::move(*usable->layer), progress.steps, progress.first_snapshot,
-                   progress.time_origin,
-                   slip_detector_from_json(progress.slip_recorder["detector"])};
-  fs::resize_file(dir / "time_series.tsv", r["rows_bytes"].get<std::uintmax_t>());
+                   progress.time_origin, progress.slip_detector};
+  fs::resize_file(dir / "time_series.tsv", r.at("rows_bytes").get<std::uintmax_t>());
   const std::string first_stale = snapshot_name(progress.first_snapshot + progress.snapshots);
   for (const auto& entry : fs::directory_iterator(dir / "snapshots")) {
     if (entry.path().filename().string() >= first_stale) fs::remove(entry.path());
@@ -229,11 +254,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   const std::uint64_t origin = layer.shear_start_step();
   SlipRecorder recorder(recording, origin, write_snapshot);
   if (resumed) {
-    const json& saved = progress.slip_recorder;
-    const json& strides = saved["strides"];
-    recorder.restore(state->slip_detector,
-                     {strides["slip"].get<std::uint64_t>(), strides["tail"].get<std::uint64_t>()},
-                     load_queue(saved["queue"], dir / saved["queue_file"].get<std::string>()));
+    recorder.restore(state->slip_detector, progress.slip_strides, std::move(progress.slip_queue));
   } else {
     recorder.restore(state->slip_detector, {}, {});
   }
@@ -291,11 +312,12 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
         {"rows_sha256", prefix_sha256(rows_path, rows_bytes)},
         {"snapshot_sha256", progress.snapshot_sha256},
         {"checkpoint", name}};
-    // The previous point first: a crash between the two writes leaves it and an older newest.
+    // The new point first: a crash between the two writes leaves it and the one before the
+    // previous, both with their files (nothing is removed before both are written).
+    util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");
     if (!newest_record.is_null()) {
       util::write_file_atomically(dir / kPreviousResumeFile, newest_record.dump(2) + "\n");
     }
-    util::write_file_atomically(dir / kResumeFile, r.dump(2) + "\n");
     util::fsync_directory(dir);
     std::set<std::string> kept{name, queue_name};
     if (!newest_record.is_null()) {

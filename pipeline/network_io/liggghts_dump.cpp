@@ -47,6 +47,8 @@ class DumpReader {
   [[noreturn]] void fail(const std::string& reason) const {
     throw InputError(path_, line_, reason);
   }
+  const std::string& path() const { return path_; }
+  std::size_t line() const { return line_; }
 
  private:
   std::string path_;
@@ -61,6 +63,16 @@ double number(const std::string& word, const DumpReader& reader) {
     reader.fail(fmt::format("\"{}\" is not a finite number", word));
   }
   return v;
+}
+
+// A value that must be a whole number in [0, limit] (an id, a type, a timestep, a count).
+std::uint64_t whole(double v, double limit, const std::string& what, const std::string& file,
+                    std::size_t line) {
+  if (!(v >= 0 && v <= limit && v == std::floor(v))) {
+    throw InputError(file, line,
+                     fmt::format("{} {} is not a whole number in [0, {:g}]", what, v, limit));
+  }
+  return static_cast<std::uint64_t>(v);
 }
 
 // The number of values of each pair/gran/local keyword, in the order LIGGGHTS writes them; 0 for
@@ -107,7 +119,7 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
     DumpFrame frame;
     const auto step = words(reader.expect("the timestep"));
     if (step.size() != 1) reader.fail("expected one timestep number");
-    frame.timestep = static_cast<std::uint64_t>(number(step[0], reader));
+    frame.timestep = whole(number(step[0], reader), 1e18, "timestep", reader.path(), reader.line());
     const std::string count_item = reader.expect("ITEM: NUMBER OF ATOMS or ENTRIES");
     if (count_item != "ITEM: NUMBER OF ATOMS" && count_item != "ITEM: NUMBER OF ENTRIES") {
       reader.fail("expected \"ITEM: NUMBER OF ATOMS\" or \"ITEM: NUMBER OF ENTRIES\"");
@@ -130,7 +142,7 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
       reader.fail("expected \"ITEM: ATOMS\" or \"ITEM: ENTRIES\" and the column names");
     }
     frame.columns.assign(columns.begin() + 2, columns.end());
-    frame.values.reserve(static_cast<std::size_t>(rows) * frame.columns.size());
+    frame.first_line = reader.line() + 1;
     for (std::size_t r = 0; r < static_cast<std::size_t>(rows); ++r) {
       const auto values = words(reader.expect("a row"));
       if (values.size() != frame.columns.size()) {
@@ -145,8 +157,13 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
   return frames;
 }
 
-PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& keywords,
+PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& given_keywords,
                                              std::size_t column_count) {
+  // A compute given no keyword writes these (measured: 25 columns for tangential history).
+  const std::vector<std::string> keywords =
+      given_keywords.empty() ? std::vector<std::string>{"pos",    "vel",     "id",         "force",
+                                                        "torque", "history", "contactArea"}
+                             : given_keywords;
   std::map<std::string_view, bool> given;
   for (const auto& k : keywords) {
     const auto known = std::find_if(kPairGranLocalOrder.begin(), kPairGranLocalOrder.end(),
@@ -220,14 +237,14 @@ SnapshotFiles liggghts_snapshot(const DumpFrame& atoms, const std::string& atoms
   for (std::size_t c = 0; c < atoms.columns.size(); ++c) column[atoms.columns[c]] = c;
   for (const char* needed : {"id", "type", "x", "y", "z", "radius"}) {
     if (!column.contains(needed)) {
-      throw InputError(atoms_file, 0,
+      throw InputError(atoms_file, atoms.first_line - 1,
                        fmt::format("timestep {}: no column \"{}\" (a dump custom with id type x y "
                                    "z radius at least)",
                                    atoms.timestep, needed));
     }
   }
   if (contacts.columns.size() != layout.columns) {
-    throw InputError(contacts_file, 0,
+    throw InputError(contacts_file, contacts.first_line,
                      fmt::format("timestep {}: {} columns, the keywords make {}", contacts.timestep,
                                  contacts.columns.size(), layout.columns));
   }
@@ -246,20 +263,28 @@ SnapshotFiles liggghts_snapshot(const DumpFrame& atoms, const std::string& atoms
   std::vector<double> radius(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t r = order[k];
-    const auto id = static_cast<std::uint64_t>(atoms.at(r, column["id"]));
+    const std::size_t line = atoms.first_line + r;
+    const auto id = whole(atoms.at(r, column["id"]), 4294967295.0, "atom id", atoms_file, line);
     if (!index_of_id.emplace(id, k).second) {
-      throw InputError(atoms_file, 0,
+      throw InputError(atoms_file, line,
                        fmt::format("timestep {}: atom id {} twice", atoms.timestep, id));
     }
     files.ids.push_back(static_cast<std::uint32_t>(id));
-    const int type = static_cast<int>(atoms.at(r, column["type"]));
+    const auto type =
+        static_cast<int>(whole(atoms.at(r, column["type"]), 1e6, "atom type", atoms_file, line));
     files.snapshot.is_plate[k] = std::find(options.gouge_types.begin(), options.gouge_types.end(),
                                            type) == options.gouge_types.end();
     position[k] = {atoms.at(r, column["x"]), atoms.at(r, column["y"]), atoms.at(r, column["z"])};
     radius[k] = atoms.at(r, column["radius"]);
+    if (!(radius[k] > 0)) {
+      throw InputError(atoms_file, line,
+                       fmt::format("atom {}: radius {} is not > 0", id, radius[k]));
+    }
   }
   const bool stiffness = layout.delta.has_value() && options.material.has_value();
-  const bool forces = layout.force_normal.has_value() || layout.force.has_value();
+  // The normal and tangential parts given, or the whole force split along the centres' line.
+  const bool forces = (layout.force_normal.has_value() && layout.force_tangential.has_value()) ||
+                      layout.force.has_value();
   double youngs = 0;
   double shear = 0;
   if (stiffness) {
@@ -269,23 +294,27 @@ SnapshotFiles liggghts_snapshot(const DumpFrame& atoms, const std::string& atoms
   for (std::size_t c = 0; c < contacts.rows(); ++c) {
     // A pair listed with no overlap is not in contact (and would have no stiffness).
     if (layout.delta && !(contacts.at(c, *layout.delta) > 0)) continue;
+    const std::size_t line = contacts.first_line + c;
     std::size_t ends[2];
     for (int e = 0; e < 2; ++e) {
-      const auto id = static_cast<std::uint64_t>(contacts.at(c, e == 0 ? layout.id1 : layout.id2));
+      const auto id = whole(contacts.at(c, e == 0 ? layout.id1 : layout.id2), 4294967295.0,
+                            "atom id", contacts_file, line);
       const auto it = index_of_id.find(id);
       if (it == index_of_id.end()) {
-        throw InputError(contacts_file, 0,
-                         fmt::format("timestep {}: contact {} names atom {}, which the atoms dump "
-                                     "does not list",
-                                     contacts.timestep, c + 1, id));
+        throw InputError(contacts_file, line,
+                         fmt::format("timestep {}: atom {}, which the atoms dump does not list",
+                                     contacts.timestep, id));
       }
       ends[e] = it->second;
+    }
+    if (ends[0] == ends[1]) {
+      throw InputError(contacts_file, line, "a contact of an atom with itself");
     }
     files.snapshot.contacts.push_back(
         {static_cast<network::ParticleId>(ends[0]), static_cast<network::ParticleId>(ends[1])});
     if (!stiffness || !forces) continue;
     network::ContactForce f;
-    if (layout.force_normal) {
+    if (layout.force_normal && layout.force_tangential) {
       f.fn = norm(vector_at(contacts, c, *layout.force_normal));
       f.ft = layout.force_tangential ? norm(vector_at(contacts, c, *layout.force_tangential)) : 0.0;
     } else {
@@ -299,6 +328,9 @@ SnapshotFiles liggghts_snapshot(const DumpFrame& atoms, const std::string& atoms
         }
       }
       const double distance = norm(d);
+      if (!(distance > 0)) {
+        throw InputError(contacts_file, line, "the two atoms are at the same place");
+      }
       const auto force = vector_at(contacts, c, *layout.force);
       const double along = (force[0] * d[0] + force[1] * d[1] + force[2] * d[2]) / distance;
       f.fn = std::abs(along);

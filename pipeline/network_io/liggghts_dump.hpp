@@ -28,6 +28,7 @@ struct DumpFrame {
   std::vector<double> values;  // rows × columns
   std::array<std::array<double, 2>, 3> bounds{};
   std::array<bool, 3> periodic{};  // from the BOX BOUNDS flags (pp)
+  std::size_t first_line = 0;      // of the first row in the file, for messages
 
   std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
   double at(std::size_t row, std::size_t column) const {
@@ -52,8 +53,9 @@ struct PairGranLocalColumns {
   std::optional<std::size_t> delta;             // the overlap
 };
 
-// The layout of `column_count` columns written for `keywords` ("id force delta"). The history's
-// length depends on the contact model, so it is whatever the others leave. Throws
+// The layout of `column_count` columns written for `keywords` ("id force delta"; none: LIGGGHTS'
+// default, pos vel id force torque history contactArea). The history's length depends on the
+// contact model, so it is whatever the others leave. Throws
 // std::invalid_argument saying what does not fit (an unknown keyword, no id, the count).
 PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& keywords,
                                              std::size_t column_count);

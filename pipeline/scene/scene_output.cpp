@@ -115,7 +115,7 @@ void SceneOutput::write(const dem::World& world) {
          {std::pair{"particles", &files.particles}, std::pair{"contacts", &files.contacts},
           std::pair{"box", &files.box}}) {
       const std::string name = fmt::format("{}_{:06}.vtp", kind, outputs_);
-      util::write_file_atomically(temporary(directory_, kVtkName) / name, *text);
+      util::write_file_atomically(temporary(directory_, kVtkName) / name, *text);  // fsynced
       vtk_entries_.push_back({t, part++, std::string(kVtkName) + "/" + name});
     }
   }
@@ -127,9 +127,12 @@ void SceneOutput::finish() {
   close_checked(contacts_, temporary(directory_, kContactsName));
   util::publish_file(temporary(directory_, kParticlesName), directory_ / kParticlesName);
   util::publish_file(temporary(directory_, kContactsName), directory_ / kContactsName);
+  // The collection goes first, so that a crash never leaves one naming files of another run.
+  std::filesystem::remove(directory_ / kCollectionName);
+  std::filesystem::remove_all(directory_ / kVtkName);
   if (vtk_) {
-    std::filesystem::remove_all(directory_ / kVtkName);
     std::filesystem::rename(temporary(directory_, kVtkName), directory_ / kVtkName);
+    util::fsync_directory(directory_);
     util::write_file_atomically(directory_ / kCollectionName, vtk::format_collection(vtk_entries_));
   }
   finished_ = true;

@@ -1,4 +1,5 @@
-"""`gsx network` on LIGGGHTS' own dumps, against networkx on the same dumps.
+"""`gsx network` on LIGGGHTS' own dumps, against networkx on the same dumps; `gsx export
+liggghts` of a gsx layer sheared by LIGGGHTS, against gsx's own shear of it.
 
     GSX_BINARY=build/release/pipeline/gsx /usr/bin/python3 tests/integration/liggghts_dumps_test.py -v
 
@@ -8,14 +9,19 @@ contacts (dump local of compute pair/gran/local "id force delta") at three times
 them as they are; this test reads them itself and checks, at every timestep: the contacts
 between gouge grains, z and networkx's betweenness_centrality(normalized=True) of every grain,
 and the potential energy from the force vectors, the line between the centres and Hertz's
-k_n, k_t (eqs. 5-6). Skipped without liggghts on PATH, failed instead with GSX_REQUIRE_LIGGGHTS=1.
+k_n, k_t (eqs. 5-6). Then the tiny layer workdir (GSX_LAYER_WORKDIR) is exported and LIGGGHTS
+shears it as gsx did (1 ms, 66667 steps): the mean normal stress and mu of its 200 samples against
+gsx's. Skipped without liggghts on PATH, failed instead with GSX_REQUIRE_LIGGGHTS=1.
 """
 
 import csv
 import json
 import math
 import os
+import re
 import shutil
+import sqlite3
+import statistics
 import subprocess
 import tempfile
 import unittest
@@ -88,10 +94,7 @@ class LiggghtsDumps(unittest.TestCase):
         cls.gsx = os.environ.get("GSX_BINARY")
         if not cls.gsx:
             raise unittest.SkipTest("GSX_BINARY (the gsx executable) is not set")
-        if shutil.which("liggghts") is None:
-            if os.environ.get("GSX_REQUIRE_LIGGGHTS") == "1":
-                raise AssertionError("liggghts is not on PATH (scripts/install-deps.sh --tests)")
-            raise unittest.SkipTest("liggghts is not on PATH")
+        liggghts_or_skip()
         cls.tmp = tempfile.TemporaryDirectory(prefix="gsx_liggghts_")
         cls.dir = Path(cls.tmp.name)
         subprocess.run(["liggghts", "-in", str(INPUT), "-log", "none", "-echo", "none"],
@@ -153,6 +156,78 @@ class LiggghtsDumps(unittest.TestCase):
         self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
         self.assertIn("--compute-keywords", result.stderr)
         self.assertFalse(out.exists())
+
+
+def liggghts_or_skip() -> None:
+    if shutil.which("liggghts") is None:
+        if os.environ.get("GSX_REQUIRE_LIGGGHTS") == "1":
+            raise AssertionError("liggghts is not on PATH (scripts/install-deps.sh --tests)")
+        raise unittest.SkipTest("liggghts is not on PATH")
+
+
+class ExportedLayer(unittest.TestCase):
+    """The same consolidated layer sheared by gsx (in the workdir) and by LIGGGHTS (exported)."""
+
+    @classmethod
+    def setUpClass(cls) -> None:
+        cls.gsx = os.environ.get("GSX_BINARY")
+        workdir = os.environ.get("GSX_LAYER_WORKDIR")
+        if not cls.gsx or not workdir:
+            raise unittest.SkipTest("GSX_BINARY and GSX_LAYER_WORKDIR are not both set")
+        liggghts_or_skip()
+        cls.workdir = Path(workdir)
+        cls.tmp = tempfile.TemporaryDirectory(prefix="gsx_export_")
+        cls.dir = Path(cls.tmp.name)
+        subprocess.run([cls.gsx, "export", "liggghts", "-w", str(cls.workdir), "--out",
+                        str(cls.dir)], check=True, capture_output=True)
+        cls.thermo = subprocess.run(["liggghts", "-in", "layer.in", "-log", "none", "-echo",
+                                     "none"], cwd=cls.dir, check=True, capture_output=True,
+                                    text=True).stdout
+
+    @classmethod
+    def tearDownClass(cls) -> None:
+        cls.tmp.cleanup()
+
+    def test_liggghts_gives_gsx_mean_normal_stress_and_friction(self) -> None:
+        uri = f"file:{(self.workdir / 'gsx.sqlite').resolve()}?immutable=1"
+        with sqlite3.connect(uri, uri=True) as db:
+            rows = db.execute(
+                "SELECT t.normal_stress, t.mu FROM time_series t JOIN run_stages rs "
+                "ON rs.stage_key = t.stage_key WHERE rs.role LIKE 'shear/%'").fetchall()
+            lx, lz = db.execute("SELECT lx, lz FROM runs").fetchone()
+        samples = [line.split() for line in self.thermo.splitlines()
+                   if re.match(r"^ +[0-9]+ [0-9.e+-]+ [0-9.e+-]+ [0-9.e+-]+ *$", line)]
+        # Step 0 precedes the first step; LIGGGHTS adds a line at its last step, off the cadence.
+        samples = [s for s in samples if int(s[0]) > 0][:len(rows)]
+        self.assertEqual(len(samples), len(rows))
+        self.assertEqual(int(samples[-1][0]), 333 * len(rows))  # the same cadence as gsx's rows
+        area = lx * lz
+        sigma = statistics.mean(float(s[3]) / area for s in samples)
+        mu = statistics.mean(-float(s[2]) / float(s[3]) for s in samples)
+        gsx_sigma = statistics.mean(r[0] for r in rows)
+        gsx_mu = statistics.mean(r[1] for r in rows)
+        print(f"\nsigma: gsx {gsx_sigma:.6g} Pa, LIGGGHTS {sigma:.6g} Pa; "
+              f"mu: gsx {gsx_mu:.4g}, LIGGGHTS {mu:.4g}")
+        # Both plates carry the same load: the means agree to the plate's oscillation over
+        # sqrt(200) samples (LIGGGHTS' sd ~3%, gsx's ~0.1%).
+        self.assertLess(abs(sigma / gsx_sigma - 1), 0.01)
+        # mu's sd is ~20% of its mean and its samples are correlated (~20 independent over 1 ms):
+        # 15% is three standard errors. The two runs start from the same state, then diverge.
+        self.assertLess(abs(mu / gsx_mu - 1), 0.15)
+
+    def test_its_dumps_are_read_by_gsx_network(self) -> None:
+        result = subprocess.run(
+            [self.gsx, "network", "--contacts", str(self.dir / "contacts.dump"), "--particles",
+             str(self.dir / "atoms.dump"), "--gouge-types", "1", "--liggghts-input",
+             str(self.dir / "layer.in"), "--material", "65e9,0.25", "--out",
+             str(self.dir / "net")], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        steps = sorted(self.dir.joinpath("net").iterdir())
+        self.assertEqual(len(steps), 10)  # step 0 and every 0.1 ms before the end (1 ms)
+        for step in steps:
+            summary = json.loads((step / "summary.json").read_text())
+            self.assertEqual(summary["nodes"], 100)  # the plates' grains are not nodes
+            self.assertGreater(summary["pe_total"], 0)
 
 
 if __name__ == "__main__":

@@ -70,6 +70,11 @@ TEST(LiggghtsDump, KeywordsTakeLiggghtsFixedOrderWhateverTheOrderGiven) {
                                          3 + 3 + 1 + 1 + 3);
   EXPECT_EQ(b.id1, 0u);
   EXPECT_EQ(b.delta, 7u);
+  // No keyword: LIGGGHTS' default set (25 columns with tangential history, measured).
+  const auto d = pair_gran_local_columns({}, 25);
+  EXPECT_EQ(d.id1, 12u);
+  EXPECT_EQ(d.force, 15u);
+  EXPECT_FALSE(d.delta.has_value());
   const auto c = pair_gran_local_columns({"pos", "id", "force_normal", "force_tangential"}, 15);
   EXPECT_EQ(c.position, 0u);
   EXPECT_EQ(c.id1, 6u);

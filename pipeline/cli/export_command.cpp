@@ -1,0 +1,102 @@
+// `gsx export liggghts -w W [--run LABEL] --out DIR [--displacement D]`: a run's consolidated
+// layer as a LIGGGHTS data file and input script (liggghts/layer_export.hpp), so that LIGGGHTS
+// can shear the same layer; DIR gets layer.data and layer.in.
+#include <fmt/format.h>
+
+#include <gsx/dem/layer.hpp>
+#include <gsx/dem/world.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "exec/workdir.hpp"
+#include "layer/layer_config.hpp"
+#include "liggghts/layer_export.hpp"
+#include "store/results_store.hpp"
+#include "util/atomic_file.hpp"
+
+namespace gsx::cli {
+namespace {
+
+struct ExportArguments {
+  std::string workdir = "runs/quickstart";
+  std::string run;
+  std::string out;
+  double displacement = 0;  // m of shear; 0: the run's shear.displacement
+};
+
+void export_liggghts(const ExportArguments& args) {
+  const exec::Workdir workdir{args.workdir};
+  std::string label;
+  std::string config_text;
+  std::string stage_key;
+  {
+    auto store =
+        store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir));
+    // The run's newest version (the experiment run last that has it).
+    auto s = store.database().prepare(
+        "SELECT r.run_label, r.config_json, rs.stage_key FROM runs r "
+        "JOIN experiments e ON e.experiment_id = r.experiment_id "
+        "JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role = 'consolidate' "
+        "WHERE ?1 = '' OR r.run_label = ?1 ORDER BY e.last_run_at DESC, r.run_id LIMIT 1");
+    s.bind(1, args.run);
+    if (!s.step()) {
+      throw UserError(args.run.empty() ? "no run recorded in " + args.workdir
+                                       : "no run \"" + args.run + "\" in " + args.workdir);
+    }
+    label = s.column_text(0);
+    config_text = s.column_text(1);
+    stage_key = s.column_text(2);
+  }
+  const auto checkpoint = workdir.stages() / stage_key / "layer.ckpt";
+  if (!std::filesystem::exists(checkpoint)) {
+    throw UserError(
+        fmt::format("run {}: its consolidation has not finished ({} is missing); "
+                    "gsx run first",
+                    label, checkpoint.string()));
+  }
+  const nlohmann::json config = nlohmann::json::parse(config_text);
+  const dem::ShearedLayer layer = dem::ShearedLayer::load(checkpoint, 1);
+  const layer::LayerConfig c = layer::layer_config(config);
+  const double displacement = args.displacement > 0 ? args.displacement : c.displacement;
+  liggghts::LayerExportOptions options;
+  options.shear_velocity = c.shear.velocity;
+  options.snapshot_interval = c.shear.snapshot_interval;
+  options.sample_interval = c.shear.sample_interval;
+  options.steps = layer.steps_for(displacement / c.shear.velocity);
+  options.provenance = fmt::format("run {} of {} (consolidate stage {})", label, args.workdir,
+                                   stage_key.substr(0, 12));
+  const liggghts::LayerExport files = liggghts::export_layer(layer, options);
+  const std::filesystem::path out(args.out);
+  std::filesystem::create_directories(out);
+  util::write_file_atomically(out / "layer.data", files.data);
+  util::write_file_atomically(out / "layer.in", files.script);
+  fmt::print("wrote {} and {}: {} atoms, {} steps ({:g} m of shear)\n",
+             (out / "layer.data").string(), (out / "layer.in").string(),
+             layer.world().particles().size(), options.steps, displacement);
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, int& exit_code) {
+  auto* command = app.add_subcommand("export", "Write a run of a workdir in another code's format");
+  command->require_subcommand(1);
+  auto* liggghts = command->add_subcommand(
+      "liggghts",
+      "A run's consolidated layer as a LIGGGHTS data file and input script (layer.data, layer.in) "
+      "that shear it as gsx does");
+  auto args = std::make_shared<ExportArguments>();
+  liggghts->add_option("--workdir,-w", args->workdir, "Workdir")->capture_default_str();
+  liggghts->add_option("--run", args->run,
+                       "Run label (default: the first of the newest experiment)");
+  liggghts->add_option("--out", args->out, "Output directory")->required();
+  liggghts
+      ->add_option("--displacement", args->displacement,
+                   "Shear displacement of the LIGGGHTS run, m (default: the run's)")
+      ->check(CLI::PositiveNumber);
+  liggghts->callback([args, &exit_code] {
+    export_liggghts(*args);
+    exit_code = kOk;
+  });
+}
+
+}  // namespace gsx::cli
