@@ -8,6 +8,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -60,18 +62,22 @@ network_io::SnapshotFiles read_gsx_snapshot(const std::string& path) {
 // "YOUNGS,POISSON" in SI (Pa, 1): the grains' material, for k_n and k_t.
 dem::Material parse_material(const std::string& text) {
   const auto comma = text.find(',');
-  try {
-    std::size_t used = 0;
-    const double youngs = std::stod(text.substr(0, comma), &used);
-    const double poisson = std::stod(text.substr(comma + 1));
-    if (comma == std::string::npos || !(youngs > 0) || !(poisson > -1 && poisson < 0.5)) throw 0;
+  // The whole of each part is a number (no trailing characters).
+  const auto whole_number = [](const std::string& part, double& value) {
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return error == std::errc() && end == part.data() + part.size();
+  };
+  double youngs = 0;
+  double poisson = 0;
+  if (comma != std::string::npos && whole_number(text.substr(0, comma), youngs) &&
+      whole_number(text.substr(comma + 1), poisson) && youngs > 0 && std::isfinite(youngs) &&
+      poisson > -1 && poisson < 0.5) {
     return {youngs, poisson, 0.0};
-  } catch (...) {
-    throw UserError(fmt::format("--material \"{}\": expected YOUNGS_MODULUS,POISSON_RATIO in SI, "
-                                "e.g. 65e9,0.25",
-                                text),
-                    kUsage);
   }
+  throw UserError(fmt::format("--material \"{}\": expected YOUNGS_MODULUS,POISSON_RATIO in SI, "
+                              "e.g. 65e9,0.25",
+                              text),
+                  kUsage);
 }
 
 // The analysis of one network into `out`, and its line on stdout.

@@ -155,6 +155,10 @@ class LiggghtsDumps(unittest.TestCase):
         result = self.network("--out", str(out))
         self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
         self.assertIn("--compute-keywords", result.stderr)
+        result = self.network("--liggghts-input", str(INPUT), "--material", "1e8,0.25x",
+                              "--out", str(out))
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertIn('--material "1e8,0.25x"', result.stderr)
         self.assertFalse(out.exists())
 
 
