@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <regex>
 
 namespace gsx::vtk {
 namespace {
@@ -35,11 +34,10 @@ TEST(VtkPolyData, EveryArrayIsAtItsOffsetWithItsByteCount) {
             std::string::npos);
   // In the order written: TIME, radius, velocity, kind, points, verts (2), lines (2).
   const std::vector<std::uint64_t> expected{8, 12, 72, 20, 36, 24, 24, 32, 16};
-  const std::regex offset("offset=\"([0-9]+)\"");
   std::vector<std::uint64_t> sizes;
-  for (auto it = std::sregex_iterator(file.begin(), file.end(), offset);
-       it != std::sregex_iterator(); ++it) {
-    sizes.push_back(block_size(file, std::stoul((*it)[1])));
+  const std::string key = "offset=\"";
+  for (auto at = file.find(key); at != std::string::npos; at = file.find(key, at + 1)) {
+    sizes.push_back(block_size(file, std::stoul(file.substr(at + key.size()))));
   }
   EXPECT_EQ(sizes, expected);
 }
