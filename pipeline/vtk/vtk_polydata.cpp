@@ -71,7 +71,8 @@ std::string array_bytes(const DataArray& a) {
 
 std::string int64_bytes(const std::vector<std::int64_t>& values) {
   std::string block(values.size() * sizeof(std::int64_t), '\0');
-  std::memcpy(block.data(), values.data(), block.size());
+  if (!values.empty())
+    std::memcpy(block.data(), values.data(), block.size());  // data() may be null
   return block;
 }
 
