@@ -68,9 +68,7 @@ void write_snapshot_vtk(const fs::path& dir, std::size_t snapshots, double time_
     const vtk::SnapshotVtk files =
         vtk::snapshot_vtk(snapshot, time, vtk::layer_cell(snapshot, spec.length_x, spec.depth_z));
     int part = 0;
-    for (const auto& [kind, text] :
-         {std::pair{"particles", &files.particles}, std::pair{"contacts", &files.contacts},
-          std::pair{"box", &files.box}}) {
+    for (const auto& [kind, text] : files.parts()) {
       const std::string name = fmt::format("vtk/{}_{:06}.vtp", kind, k);
       util::write_file_atomically(dir / name, *text);
       entries.push_back({time, part++, name});

@@ -111,9 +111,7 @@ void SceneOutput::write(const dem::World& world) {
   if (vtk_) {
     const vtk::SnapshotVtk files = vtk::snapshot_vtk(state_of(world), t, cell_of(world.box()));
     int part = 0;
-    for (const auto& [kind, text] :
-         {std::pair{"particles", &files.particles}, std::pair{"contacts", &files.contacts},
-          std::pair{"box", &files.box}}) {
+    for (const auto& [kind, text] : files.parts()) {
       const std::string name = fmt::format("{}_{:06}.vtp", kind, outputs_);
       util::write_file_atomically(temporary(directory_, kVtkName) / name, *text);  // fsynced
       vtk_entries_.push_back({t, part++, std::string(kVtkName) + "/" + name});

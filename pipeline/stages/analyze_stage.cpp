@@ -74,9 +74,9 @@ void write_vtk(StageContext& context, const json& box, std::size_t index,
       snapshot, time,
       vtk::layer_cell(snapshot, box.at("lx").get<double>(), box.at("lz").get<double>()), &measures);
   std::filesystem::create_directories(context.directory() / "vtk");
-  context.write_artifact(fmt::format("vtk/particles_{:06}.vtp", index), files.particles);
-  context.write_artifact(fmt::format("vtk/contacts_{:06}.vtp", index), files.contacts);
-  context.write_artifact(fmt::format("vtk/box_{:06}.vtp", index), files.box);
+  for (const auto& [kind, text] : files.parts()) {
+    context.write_artifact(fmt::format("vtk/{}_{:06}.vtp", kind, index), *text);
+  }
 }
 
 }  // namespace

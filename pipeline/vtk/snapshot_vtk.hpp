@@ -13,6 +13,7 @@
 // (7 significant digits, for viewing); the snapshot files and the database keep full precision.
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "layer/snapshot_file.hpp"
@@ -30,6 +31,11 @@ struct SnapshotVtk {
   std::string particles;
   std::string contacts;
   std::string box;
+
+  // The files by name in their .pvd part order (0 particles, 1 contacts, 2 box).
+  std::array<std::pair<const char*, const std::string*>, 3> parts() const {
+    return {{{"particles", &particles}, {"contacts", &contacts}, {"box", &box}}};
+  }
 };
 
 // The box drawn, and the lengths contacts are wrapped by on its periodic axes.
