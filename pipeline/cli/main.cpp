@@ -21,5 +21,6 @@ int main(int argc, char** argv) {
   gsx::cli::add_simulate_command(app, exit_code);
   gsx::cli::add_network_command(app, exit_code);
   gsx::cli::add_export_command(app, exit_code);
+  gsx::cli::add_import_command(app, exit_code);
   return gsx::cli::parse_and_run(app, argc, argv, exit_code);
 }

@@ -8,15 +8,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/liggghts_options.hpp"
 #include "gsx/network/approximate_betweenness.hpp"
 #include "gsx/network/measures.hpp"
 #include "layer/snapshot_file.hpp"
@@ -59,27 +58,6 @@ network_io::SnapshotFiles read_gsx_snapshot(const std::string& path) {
   return files;
 }
 
-// "YOUNGS,POISSON" in SI (Pa, 1): the grains' material, for k_n and k_t.
-dem::Material parse_material(const std::string& text) {
-  const auto comma = text.find(',');
-  // The whole of each part is a number (no trailing characters).
-  const auto whole_number = [](const std::string& part, double& value) {
-    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    return error == std::errc() && end == part.data() + part.size();
-  };
-  double youngs = 0;
-  double poisson = 0;
-  if (comma != std::string::npos && whole_number(text.substr(0, comma), youngs) &&
-      whole_number(text.substr(comma + 1), poisson) && youngs > 0 && std::isfinite(youngs) &&
-      poisson > -1 && poisson < 0.5) {
-    return {youngs, poisson, 0.0};
-  }
-  throw UserError(fmt::format("--material \"{}\": expected YOUNGS_MODULUS,POISSON_RATIO in SI, "
-                              "e.g. 65e9,0.25",
-                              text),
-                  kUsage);
-}
-
 // The analysis of one network into `out`, and its line on stdout.
 void analyse(const network_io::SnapshotFiles& files, const NetworkArguments& args,
              const std::filesystem::path& out, const std::string& prefix);
@@ -91,24 +69,10 @@ void run_liggghts_network(const NetworkArguments& args) {
     throw UserError("gsx network: LIGGGHTS dumps need --gouge-types (the atom types of the gouge)",
                     kUsage);
   }
-  std::vector<std::string> keywords;
-  if (!args.compute_keywords.empty()) {
-    std::istringstream in(args.compute_keywords);
-    for (std::string k; in >> k;) keywords.push_back(k);
-  } else if (!args.liggghts_input.empty()) {
-    try {
-      keywords = network_io::pair_gran_local_keywords(args.liggghts_input);
-    } catch (const std::invalid_argument& e) {
-      throw UserError(e.what(), kBadInput);
-    }
-  } else {
-    throw UserError(
-        "gsx network: a pair/gran/local dump names its columns only c_ID[k]; give the compute's "
-        "keywords (--compute-keywords \"id force delta\") or its input script (--liggghts-input)",
-        kUsage);
-  }
+  const std::vector<std::string> keywords =
+      compute_keywords_option(args.compute_keywords, args.liggghts_input, "gsx network");
   network_io::LiggghtsSnapshotOptions options{args.gouge_types, std::nullopt};
-  if (!args.material.empty()) options.material = parse_material(args.material);
+  if (!args.material.empty()) options.material = parse_material_option(args.material);
   std::vector<std::pair<std::uint64_t, network_io::SnapshotFiles>> steps;
   try {
     const auto atoms = network_io::read_dump(*args.particles);

@@ -6,6 +6,7 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/run_summary.hpp"
 #include "exec/child_process.hpp"
 #include "exec/cpu_allocation.hpp"
 #include "exec/local_executor.hpp"
@@ -142,30 +143,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     } catch (const exec::SchedulerUnavailable& e) {
       throw UserError(e.what() + std::string("; nothing more was submitted"), kFailure);
     }
-    spdlog::info("{}: {} of {} stage(s) done, {} failed, {} skipped, {} pending{}{}",
-                 experiment.name, summary.done, summary.total, summary.failed, summary.skipped,
-                 summary.pending,
-                 summary.queued ? fmt::format(", {} queued on SLURM", summary.queued) : "",
-                 summary.recomputed ? fmt::format(", {} recomputed", summary.recomputed) : "");
-    spdlog::info("database: {}", workdir.database().string());
-    for (const auto& f : summary.failures) {
-      spdlog::error("stage {} ({}) failed with exit code {}; log: {}", f.name, f.key.substr(0, 12),
-                    f.exit_code, f.log_path);
-    }
-    if (summary.queued > 0) {
-      spdlog::info(
-          "the jobs run without gsx: `gsx status -w {0}` shows them, `gsx run` again ingests "
-          "what finished, `gsx cancel -w {0}` stops them",
-          workdir.root.string());
-    }
-    if (summary.interrupted && summary.queued == 0) {
-      spdlog::warn("interrupted; run the same command again to resume");
-      exit_code = kInterrupted;
-    } else if (summary.failed > 0) {
-      exit_code = kFailure;
-    } else {
-      exit_code = kOk;
-    }
+    exit_code = log_run_summary(experiment, summary, workdir);
   });
 }
 

@@ -73,30 +73,37 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
   for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
     const json& c = experiment.runs[r].config;
     const int dem_threads = experiment.shear_threads;
-    const std::string pack =
-        make(StageKind::pack, pick(c, layer::kPackingPaths), {}, dem_threads, r, "pack");
-    std::string previous =
-        make(StageKind::consolidate, pick(c, layer::kLoadingPaths, layer::kConsolidationPaths),
-             {pack}, dem_threads, r, "consolidate");
-    // A segment's length sets its steps (stages/shear_stage.cpp).
-    constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
-    json shear_params = pick(c, layer::kShearPaths, kSegment);
-    shear_params["outputs"].erase(layer::kOutputsNotOfTheShear);
     json analyze_params = {{"analysis_version", gsx::network::kAnalysisVersion}};
     if (c.at("outputs").at("vtk").get<bool>()) {
       analyze_params["vtk"] = {{"lx", c.at("box").at("lx")}, {"lz", c.at("box").at("lz")}};
     }
     std::vector<std::string> shear_keys;
     std::vector<std::string> analyze_keys;
-    const std::size_t segments = shear_segment_count(c);
-    for (std::size_t k = 0; k < segments; ++k) {
-      json params = shear_params;
-      params["segment"] = k;
-      previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
-                      "shear/" + std::to_string(k));
-      shear_keys.push_back(previous);
-      analyze_keys.push_back(make(StageKind::analyze, analyze_params, {previous},
-                                  experiment.analyze_threads, r, "analyze/" + std::to_string(k)));
+    if (c.contains("import")) {
+      // A run of another engine (cli/import_command.cpp): its files stand for the shear.
+      shear_keys.push_back(make(StageKind::import, c.at("import"), {}, 1, r, "import"));
+      analyze_keys.push_back(make(StageKind::analyze, analyze_params, {shear_keys.back()},
+                                  experiment.analyze_threads, r, "analyze/0"));
+    } else {
+      const std::string pack =
+          make(StageKind::pack, pick(c, layer::kPackingPaths), {}, dem_threads, r, "pack");
+      std::string previous =
+          make(StageKind::consolidate, pick(c, layer::kLoadingPaths, layer::kConsolidationPaths),
+               {pack}, dem_threads, r, "consolidate");
+      // A segment's length sets its steps (stages/shear_stage.cpp).
+      constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
+      json shear_params = pick(c, layer::kShearPaths, kSegment);
+      shear_params["outputs"].erase(layer::kOutputsNotOfTheShear);
+      const std::size_t segments = shear_segment_count(c);
+      for (std::size_t k = 0; k < segments; ++k) {
+        json params = shear_params;
+        params["segment"] = k;
+        previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
+                        "shear/" + std::to_string(k));
+        shear_keys.push_back(previous);
+        analyze_keys.push_back(make(StageKind::analyze, analyze_params, {previous},
+                                    experiment.analyze_threads, r, "analyze/" + std::to_string(k)));
+      }
     }
     std::vector<std::string> events_inputs = shear_keys;
     events_inputs.insert(events_inputs.end(), analyze_keys.begin(), analyze_keys.end());

@@ -34,6 +34,9 @@ class Plan {
 // Number of shear segments a run is cut into.
 std::size_t shear_segment_count(const nlohmann::json& config);
 
+// Per run: pack, consolidate, shear segments, an analyze stage per segment, events; a report for
+// the experiment. A run whose configuration has "import" (an imported run, liggghts/run_import.hpp)
+// has one import stage in place of pack, consolidate and shear, and one analyze stage.
 Plan build_plan(const experiment::Experiment& experiment, const std::string& physics_version);
 
 }  // namespace gsx::dag

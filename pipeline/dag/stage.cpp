@@ -7,8 +7,8 @@
 namespace gsx::dag {
 namespace {
 
-constexpr std::array<std::string_view, 6> kKindNames{"pack",    "consolidate", "shear",
-                                                     "analyze", "events",      "report"};
+constexpr std::array<std::string_view, 7> kKindNames{"pack",   "consolidate", "shear", "analyze",
+                                                     "events", "report",      "import"};
 
 void add_field(util::Sha256& hash, std::string_view field) {
   const std::string length = std::to_string(field.size()) + ":";

@@ -10,13 +10,16 @@
 
 namespace gsx::dag {
 
-enum class StageKind { pack, consolidate, shear, analyze, events, report };
+// import: a run of another engine (LIGGGHTS) brought in; it takes the place of pack,
+// consolidate and shear (stages/import_stage.cpp).
+enum class StageKind { pack, consolidate, shear, analyze, events, report, import };
 
 std::string_view kind_name(StageKind kind);
 std::optional<StageKind> parse_kind(std::string_view name);
 
 // Where a stage appears: run index in the experiment and the stage's role there
-// ("pack", "consolidate", "shear/2", "analyze/2", "events", "report").
+// ("pack", "consolidate", "shear/2", "analyze/2", "events", "report"; "import" for an imported
+// run).
 struct Placement {
   std::size_t run = 0;
   std::string role;

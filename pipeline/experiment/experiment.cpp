@@ -134,22 +134,27 @@ SlurmSettings slurm_settings(const json& section) {
   return slurm;
 }
 
+void check_name(const std::string& name, Diagnostics& diagnostics) {
+  if (const auto problem = name_problem(name)) diagnostics.add("/name", *problem);
+}
+
+}  // namespace
+
 // The name is the default workdir's last component (runs/<name>) and part of SLURM job names:
 // one safe path component, so that "/tmp/x", "../../x" or "" cannot put a workdir elsewhere.
-void check_name(const std::string& name, Diagnostics& diagnostics) {
+std::optional<std::string> name_problem(const std::string& name) {
   const bool safe_characters = std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
   });
   if (name.empty() || name.size() > 100 || !safe_characters || name.front() == '.' ||
       name.front() == '-') {
-    diagnostics.add("/name", fmt::format("\"{}\" is not a usable name: 1 to 100 letters, digits, "
-                                         "'.', '_' or '-', not starting with '.' or '-' (it names "
-                                         "the workdir runs/<name>)",
-                                         name));
+    return fmt::format(
+        "\"{}\" is not a usable name: 1 to 100 letters, digits, '.', '_' or '-', "
+        "not starting with '.' or '-' (it names the workdir runs/<name>)",
+        name);
   }
+  return std::nullopt;
 }
-
-}  // namespace
 
 std::string base_pointer(const std::string& dotted) {
   std::string pointer = "/base/" + dotted;

@@ -56,6 +56,9 @@ Experiment parse_experiment(const std::string& text, const std::string& source);
 Experiment load_experiment_file(const std::filesystem::path& path);
 Experiment load_quickstart_experiment();
 
+// Why `name` cannot name an experiment (it must be one safe path component), if it cannot.
+std::optional<std::string> name_problem(const std::string& name);
+
 // The JSON pointer of a dotted configuration path in the base ("loading.x" -> "/base/loading/x").
 std::string base_pointer(const std::string& dotted);
 // Sets a dotted path inside a configuration object, creating objects on the way.

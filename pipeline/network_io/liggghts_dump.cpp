@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -205,7 +206,12 @@ PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& giv
   return layout;
 }
 
-std::vector<std::string> pair_gran_local_keywords(const std::filesystem::path& input_script) {
+namespace {
+
+// The words of the first command of a LIGGGHTS input script that `matches`, if any.
+std::optional<std::vector<std::string>> first_command(
+    const std::filesystem::path& input_script,
+    const std::function<bool(const std::vector<std::string>&)>& matches) {
   std::ifstream in(input_script);
   if (!in) throw std::invalid_argument(input_script.string() + ": cannot be read");
   std::string line;
@@ -219,14 +225,41 @@ std::vector<std::string> pair_gran_local_keywords(const std::filesystem::path& i
       continue;
     }
     command += line;
-    const auto w = words(command);
+    auto w = words(command);
     command.clear();
-    if (w.size() >= 4 && w[0] == "compute" && w[3] == "pair/gran/local") {
-      return {w.begin() + 4, w.end()};
-    }
+    if (matches(w)) return w;
   }
-  throw std::invalid_argument(input_script.string() +
-                              ": no \"compute ID GROUP pair/gran/local ...\" command");
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> pair_gran_local_keywords(const std::filesystem::path& input_script) {
+  const auto w = first_command(input_script, [](const std::vector<std::string>& words) {
+    return words.size() >= 4 && words[0] == "compute" && words[3] == "pair/gran/local";
+  });
+  if (!w) {
+    throw std::invalid_argument(input_script.string() +
+                                ": no \"compute ID GROUP pair/gran/local ...\" command");
+  }
+  return {w->begin() + 4, w->end()};
+}
+
+double input_script_timestep(const std::filesystem::path& input_script) {
+  const auto w = first_command(input_script, [](const std::vector<std::string>& words) {
+    return !words.empty() && words[0] == "timestep";
+  });
+  if (!w) throw std::invalid_argument(input_script.string() + ": no \"timestep\" command");
+  double dt = 0;
+  const std::string& text = w->size() == 2 ? (*w)[1] : std::string();
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), dt);
+  if (error != std::errc() || end != text.data() + text.size() || !(dt > 0) || !std::isfinite(dt)) {
+    throw std::invalid_argument(fmt::format(
+        "{}: \"timestep {}\" is not one number of seconds > 0 (a variable is not read; give "
+        "--dt)",
+        input_script.string(), text));
+  }
+  return dt;
 }
 
 SnapshotFiles liggghts_snapshot(const DumpFrame& atoms, const std::string& atoms_file,

@@ -63,6 +63,9 @@ PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& key
 // The keywords of the `compute ... pair/gran/local` of a LIGGGHTS input script (the first one),
 // or std::invalid_argument when it has none.
 std::vector<std::string> pair_gran_local_keywords(const std::filesystem::path& input_script);
+// The `timestep` of a LIGGGHTS input script (the first one), in seconds (units si), or
+// std::invalid_argument when it has none or it is not a plain number.
+double input_script_timestep(const std::filesystem::path& input_script);
 
 struct LiggghtsSnapshotOptions {
   std::vector<int> gouge_types;           // atom types that are nodes; others are plates, walls

@@ -10,6 +10,7 @@ void register_engine_stages(StageKindRegistry& registry) {
   registry.set(StageKind::analyze, run_analyze_stage);
   registry.set(StageKind::events, run_events_stage);
   registry.set(StageKind::report, run_report_stage);
+  registry.set(StageKind::import, run_import_stage);
 }
 
 }  // namespace gsx::stages

@@ -7,6 +7,8 @@
 //   analyze     network::analyze_snapshot per snapshot  -> network.tsv, particles/*.tsv
 //   events      network::detect_slip_events on mu(t)    -> events.tsv
 //   report      SVG figures of every run                -> *.svg
+//   import      a LIGGGHTS run's dumps (copied into the -> time_series.tsv, snapshots/*.tsv,
+//               workdir) as a shear segment's files       segment.json, import.json
 #include "stages/stage_kinds.hpp"
 
 namespace gsx::stages {
@@ -17,6 +19,7 @@ void run_shear_stage(StageContext& context);
 void run_analyze_stage(StageContext& context);
 void run_events_stage(StageContext& context);
 void run_report_stage(StageContext& context);
+void run_import_stage(StageContext& context);
 
 void register_engine_stages(StageKindRegistry& registry);
 

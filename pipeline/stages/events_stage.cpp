@@ -22,7 +22,8 @@ std::string optional_number(const std::optional<double>& value) {
 RunSignals read_signals(const std::vector<StageInput>& inputs) {
   RunSignals s;
   for (const auto& input : inputs) {
-    if (input.spec.kind == dag::StageKind::shear) {
+    // A shear segment's time series, or an imported run's (stages/import_stage.cpp).
+    if (input.spec.kind == dag::StageKind::shear || input.spec.kind == dag::StageKind::import) {
       const auto table = util::read_tsv(input.directory / "time_series.tsv");
       const auto times = table.numbers("time");
       const auto mu = table.numbers("mu");

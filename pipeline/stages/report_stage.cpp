@@ -26,8 +26,11 @@ report::RunSeries load_run(const StageInput& events, const std::string& label) {
     const auto dir = events.directory.parent_path() / key;
     const auto spec =
         StageSpec::from_json(nlohmann::json::parse(util::read_text_file(dir / kStageSpecFile)));
-    if (spec.kind == dag::StageKind::shear) {
-      run.drive_stiffness = spec.params.at("shear").at("drive_stiffness").get<double>();
+    if (spec.kind == dag::StageKind::shear || spec.kind == dag::StageKind::import) {
+      // An imported run's drive is the other engine's; its input script says which.
+      if (spec.kind == dag::StageKind::shear) {
+        run.drive_stiffness = spec.params.at("shear").at("drive_stiffness").get<double>();
+      }
       const auto t = util::read_tsv(dir / "time_series.tsv");
       append(run.time, t.numbers("time"));
       append(run.mu, t.numbers("mu"));

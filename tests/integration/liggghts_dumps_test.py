@@ -1,20 +1,23 @@
-"""`gsx network` on LIGGGHTS' own dumps, against networkx on the same dumps; `gsx export
-liggghts` of a gsx layer sheared by LIGGGHTS, against gsx's own shear of it.
+"""`gsx network` and `gsx import liggghts` on LIGGGHTS' own dumps, against networkx and the
+forces on the same dumps; `gsx export liggghts` of a gsx layer sheared by LIGGGHTS, against gsx's
+own shear of it, and imported back.
 
     GSX_BINARY=build/release/pipeline/gsx /usr/bin/python3 tests/integration/liggghts_dumps_test.py -v
 
 Debian's LIGGGHTS runs tests/integration/liggghts/settled_grains.in (about 300 grains settled on
-a frozen floor of type-2 grains, a few seconds) and dumps the atoms (dump custom) and the
-contacts (dump local of compute pair/gran/local "id force delta") at three timesteps. gsx reads
-them as they are; this test reads them itself and checks, at every timestep: the contacts
-between gouge grains, z and networkx's betweenness_centrality(normalized=True) of every grain,
-and the potential energy from the force vectors, the line between the centres and Hertz's
-k_n, k_t (eqs. 5-6). Then the tiny layer workdir (GSX_LAYER_WORKDIR) is exported and LIGGGHTS
+a frozen floor of type-2 grains, then sheared by a lid of type-3 grains, a few seconds) and dumps
+the atoms (dump custom) and the contacts (dump local of compute pair/gran/local "id force delta")
+at three timesteps. gsx reads them as they are; this test reads them itself and checks, at every
+timestep: the contacts between gouge grains, z and networkx's
+betweenness_centrality(normalized=True) of every grain, and the potential energy from the force
+vectors, the line between the centres and Hertz's k_n, k_t (eqs. 5-6); for the import, also the
+normal stress from the lid's contact forces and the lid's displacement. Then the tiny layer workdir (GSX_LAYER_WORKDIR) is exported and LIGGGHTS
 shears it as gsx did (1 ms, 66667 steps): the mean normal stress and mu of its 200 samples against
 gsx's. Skipped without liggghts on PATH, failed instead with GSX_REQUIRE_LIGGGHTS=1.
 """
 
 import csv
+import hashlib
 import json
 import math
 import os
@@ -31,7 +34,8 @@ import networkx as nx
 
 HERE = Path(__file__).resolve().parent
 INPUT = HERE / "liggghts" / "settled_grains.in"
-YOUNGS, POISSON = 1e8, 0.25  # the input script's material
+YOUNGS, POISSON, DENSITY = 1e8, 0.25, 2900  # the input script's material
+LID_SPEED = 0.05  # m/s, the input script's fix move
 
 
 def read_dump(path: Path) -> dict:
@@ -162,6 +166,109 @@ class LiggghtsDumps(unittest.TestCase):
         self.assertFalse(out.exists())
 
 
+    def import_run(self, workdir: Path, *extra: str) -> subprocess.CompletedProcess:
+        return subprocess.run(
+            [self.gsx, "import", "liggghts", "--atoms", str(self.dir / "atoms.dump"),
+             "--contacts", str(self.dir / "contacts.dump"), "--gouge-types", "1",
+             "--progress", "log", "-w", str(workdir), *extra],
+            capture_output=True, text=True)
+
+    def test_import_gives_a_workdir_with_networkx_b_and_the_lids_stress(self) -> None:
+        workdir = self.dir / "imported"
+        material = f"{YOUNGS},{POISSON},{DENSITY}"
+        result = self.import_run(workdir, "--liggghts-input", str(INPUT), "--material", material,
+                                 "--name", "settled", "--label", "lid")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        steps = sorted(self.contacts)
+        with sqlite3.connect(f"file:{workdir / 'gsx.sqlite'}?immutable=1", uri=True) as db:
+            (n_particles, lx, lz), = db.execute("SELECT n_particles, lx, lz FROM runs")
+            (description,), = db.execute("SELECT canonical_json FROM experiments")
+            kinds = sorted(k for k, in db.execute("SELECT kind FROM stages"))
+            network = db.execute("SELECT snapshot, step, nodes, contacts FROM run_network "
+                                 "ORDER BY snapshot").fetchall()
+            series = db.execute("SELECT step, time, normal_stress, shear_displacement, z_mean "
+                                "FROM run_time_series ORDER BY step").fetchall()
+            particle_files = dict(db.execute(
+                "SELECT p.snapshot, rs.stage_key || '/' || p.path FROM particle_snapshots p "
+                "JOIN run_stages rs ON rs.stage_key = p.stage_key"))
+            finished = db.execute("SELECT stage_key, finished_at FROM stages").fetchall()
+        self.assertEqual(kinds, ["analyze", "events", "import", "report"])
+        for dump in ("atoms.dump", "contacts.dump"):
+            sha = hashlib.sha256((self.dir / dump).read_bytes()).hexdigest()
+            self.assertIn(sha, description)  # provenance: the files' SHA-256
+            self.assertTrue((workdir / "imports" / f"{sha}.dump").exists())
+        self.assertEqual([r[1] for r in network], steps)
+        self.assertEqual([r[0] for r in series], steps)
+        for k, step in enumerate(steps):
+            graph, pe = expected_network(self.atoms[step], self.contacts[step])
+            self.assertEqual(network[k][2], graph.number_of_nodes())
+            self.assertEqual(network[k][3], graph.number_of_edges())
+            self.assertEqual(n_particles, graph.number_of_nodes())
+            self.assertAlmostEqual(series[k][4], 2 * graph.number_of_edges() / n_particles)
+            # gsx numbers the gouge grains by their LIGGGHTS ids in order.
+            ids = sorted(graph.nodes)
+            b = nx.betweenness_centrality(graph, normalized=True)
+            with open(workdir / "stages" / particle_files[k], newline="") as f:
+                rows = list(csv.DictReader(f, delimiter="\t"))
+            self.assertEqual(len(rows), len(ids))
+            for r in rows:
+                i = ids[int(r["particle"])]
+                self.assertAlmostEqual(float(r["b"]), b[i], delta=1e-12, msg=f"b of atom {i}")
+                self.assertEqual(int(r["z_contacts"]), graph.degree[i], f"z of atom {i}")
+                self.assertAlmostEqual(float(r["pe"]), pe[i], delta=1e-9 * max(pe[i], 1e-30))
+            self.assertAlmostEqual(series[k][2], lid_normal_stress(self.atoms[step],
+                                                                   self.contacts[step]),
+                                   delta=1e-9 * abs(series[k][2]))
+            # The lid moves at its fix move speed from the first dump on (timestep 1e-7 s).
+            self.assertAlmostEqual(series[k][1], (step - steps[0]) * 1e-7, delta=1e-15)
+            self.assertAlmostEqual(series[k][3], LID_SPEED * series[k][1], delta=1e-12)
+        self.assertTrue((workdir / "figures" / "quicklook_lid.svg").exists())
+        self.assertTrue((workdir / "vtk" / "lid.pvd").exists())
+        # The same command again finds every stage done.
+        again = self.import_run(workdir, "--liggghts-input", str(INPUT), "--material", material,
+                                "--name", "settled", "--label", "lid")
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        with sqlite3.connect(f"file:{workdir / 'gsx.sqlite'}?immutable=1", uri=True) as db:
+            self.assertEqual(db.execute("SELECT stage_key, finished_at FROM stages").fetchall(),
+                             finished)
+
+    def test_an_import_without_what_a_layer_needs_is_refused_writing_nothing(self) -> None:
+        workdir = self.dir / "refused_import"
+        material = f"{YOUNGS},{POISSON},{DENSITY}"
+        cases = [
+            (("--compute-keywords", "id force delta", "--material", f"{YOUNGS},{POISSON}",
+              "--dt", "1e-7"), 2, "needs the density too"),
+            (("--compute-keywords", "id force delta", "--material", material), 2, "--dt"),
+            (("--compute-keywords", "id delta", "--dt", "1e-7 s", "--material", material), 3,
+             "make 4 columns, the dump has 7"),
+            (("--compute-keywords", "id force delta", "--dt", "-1 s", "--material", material), 2,
+             "--dt"),
+            (("--liggghts-input", str(INPUT), "--material", material, "--name", "../x"), 2,
+             "not a usable name"),
+        ]
+        for args, code, message in cases:
+            result = self.import_run(workdir, *args)
+            self.assertEqual(result.returncode, code, (args, result.stderr))
+            self.assertIn(message, result.stderr, args)
+            self.assertFalse(workdir.exists(), args)
+
+
+def lid_normal_stress(atoms, contacts) -> float:
+    """The gouge's push on the lid (type 3) over the box's x-z area, from the force on id1."""
+    columns, rows, _, bounds = atoms
+    c = {name: columns.index(name) for name in ("id", "type")}
+    kind = {int(r[c["id"]]): int(r[c["type"]]) for r in rows}
+    fy = 0.0
+    for row in contacts[1]:
+        i, j, force_y, delta = int(row[0]), int(row[1]), row[4], row[6]
+        if delta <= 0:
+            continue
+        if kind[i] == 3 and kind[j] == 1:
+            fy += force_y
+        elif kind[j] == 3 and kind[i] == 1:
+            fy -= force_y
+    return fy / ((bounds[0][1] - bounds[0][0]) * (bounds[2][1] - bounds[2][0]))
+
 def liggghts_or_skip() -> None:
     if shutil.which("liggghts") is None:
         if os.environ.get("GSX_REQUIRE_LIGGGHTS") == "1":
@@ -233,6 +340,33 @@ class ExportedLayer(unittest.TestCase):
             self.assertEqual(summary["nodes"], 100)  # the plates' grains are not nodes
             self.assertGreater(summary["pe_total"], 0)
 
+
+    def test_its_dumps_imported_give_the_plate_forces_of_its_thermo(self) -> None:
+        workdir = self.dir / "imported"
+        result = subprocess.run(
+            [self.gsx, "import", "liggghts", "--atoms", str(self.dir / "atoms.dump"),
+             "--contacts", str(self.dir / "contacts.dump"), "--liggghts-input",
+             str(self.dir / "layer.in"), "--gouge-types", "1", "--material", "65e9,0.25,2650",
+             "--normal-stress", "500 kPa", "--progress", "log", "-w", str(workdir)],
+            capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        with sqlite3.connect(f"file:{workdir / 'gsx.sqlite'}?immutable=1", uri=True) as db:
+            series = db.execute("SELECT step, normal_stress, shear_stress, mu FROM "
+                                "run_time_series ORDER BY step").fetchall()
+            nodes = [n for n, in db.execute("SELECT nodes FROM run_network")]
+            lx, lz, sigma = db.execute("SELECT lx, lz, confining_stress FROM runs").fetchone()
+        self.assertEqual(len(series), 10)
+        self.assertEqual(nodes, [100] * 10)
+        self.assertEqual(sigma, 500e3)
+        # Timestep 0 is both a dump and a thermo line: "step time fx fy" of the gouge's force
+        # on the top plate (layer.in).
+        thermo = next(line.split() for line in self.thermo.splitlines()
+                      if re.match(r"^ +0 0 [0-9.e+-]+ [0-9.e+-]+ *$", line))
+        step, sigma_n, tau, mu = series[0]
+        self.assertEqual(step, 0)
+        self.assertAlmostEqual(sigma_n, float(thermo[3]) / (lx * lz), delta=1e-9 * sigma_n)
+        self.assertAlmostEqual(tau, -float(thermo[2]) / (lx * lz), delta=1e-9 * abs(tau))
+        self.assertAlmostEqual(mu, tau / 500e3, delta=1e-12)
 
 if __name__ == "__main__":
     unittest.main()
