@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
 scripts/install-deps.sh --tests
+echo "== $(date -u +%H:%M:%S) building $preset"
 scripts/build.sh "$preset"
 if ! scripts/slurm-local.sh status >/dev/null 2>&1; then
   scripts/slurm-local.sh start
@@ -14,4 +15,5 @@ if ! scripts/slurm-local.sh status >/dev/null 2>&1; then
 fi
 export GSX_REQUIRE_SLURM=1  # the SLURM tests fail instead of skipping without a cluster
 export GSX_REQUIRE_LIGGGHTS=1  # and the LIGGGHTS ones without liggghts (installed above)
+echo "== $(date -u +%H:%M:%S) testing $preset"
 ctest --preset "$preset" -j "$(nproc)"

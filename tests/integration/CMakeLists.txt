@@ -32,17 +32,19 @@ add_dependencies(test_pipeline_hostile_input gsx)
 gtest_discover_tests(test_pipeline_hostile_input PROPERTIES LABELS integration)
 
 # Against a real SLURM (scripts/slurm-local.sh): one test at a time, the cluster is shared. The
-# time-limit and quickstart tests take minutes: "slow", left out of the sanitizer run. (One label
+# time-limit test takes minutes and the real layer's runs the engine twice: "slow", left out of
+# the sanitizer run. (One label
 # each: a list such as "integration;slurm" does not survive gtest_discover_tests' PROPERTIES.)
 add_executable(test_pipeline_slurm slurm_test.cpp gsx_process.cpp)
 target_link_libraries(test_pipeline_slurm PRIVATE gsx_pipeline GTest::gtest_main
                       gsx_compiler_policy)
 target_compile_definitions(test_pipeline_slurm PRIVATE
-  GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>" GSX_BINARY="$<TARGET_FILE:gsx>")
+  GSX_SYNTHETIC_BINARY="$<TARGET_FILE:gsx_synthetic>" GSX_BINARY="$<TARGET_FILE:gsx>"
+  GSX_TINY_LAYER="${CMAKE_CURRENT_SOURCE_DIR}/tiny_layer.json")
 add_dependencies(test_pipeline_slurm gsx_synthetic gsx)
-gtest_discover_tests(test_pipeline_slurm TEST_FILTER "-*TimeLimit*:*Quickstart*"
+gtest_discover_tests(test_pipeline_slurm TEST_FILTER "-*TimeLimit*:*RealLayer*"
                      PROPERTIES LABELS slurm RESOURCE_LOCK slurm)
-gtest_discover_tests(test_pipeline_slurm TEST_FILTER "*TimeLimit*:*Quickstart*"
+gtest_discover_tests(test_pipeline_slurm TEST_FILTER "*TimeLimit*:*RealLayer*"
                      PROPERTIES LABELS slow RESOURCE_LOCK slurm
                      TIMEOUT 900)
 

@@ -24,6 +24,7 @@ using namespace std::chrono_literals;
 
 const std::string kSynthetic = GSX_SYNTHETIC_BINARY;
 const std::string kGsx = GSX_BINARY;
+const std::string kTinyLayer = GSX_TINY_LAYER;
 
 bool slurm_is_up() {
   const auto ping = run_process({"/bin/sh", "-c", "scontrol ping 2>&1"});
@@ -309,13 +310,16 @@ TEST_F(Slurm, AShearAtItsTimeLimitCheckpointsAndIsResubmitted) {
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
 }
 
-TEST_F(Slurm, TheQuickstartThroughSlurmGivesTheSameBitsAsTheLocalExecutor) {
-  const fs::path local = workdir("quickstart local");
-  const auto a = run_process({kGsx, "run", "--workdir", local.string(), "--progress", "log"});
+// The real engine's every stage kind (tests/integration/tiny_layer.json: a layer of 100 grains
+// sheared in two segments), once locally and once as SLURM jobs.
+TEST_F(Slurm, ARealLayerThroughSlurmGivesTheSameBitsAsTheLocalExecutor) {
+  const fs::path local = workdir("tiny local");
+  const auto a =
+      run_process({kGsx, "run", kTinyLayer, "--workdir", local.string(), "--progress", "log"});
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const fs::path slurm = workdir("quickstart slurm");
-  const auto b = run_process({kGsx, "run", "--workdir", slurm.string(), "--progress", "log",
-                              "--executor", "slurm", "--follow"});
+  const fs::path slurm = workdir("tiny slurm");
+  const auto b = run_process({kGsx, "run", kTinyLayer, "--workdir", slurm.string(), "--progress",
+                              "log", "--executor", "slurm", "--follow"});
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_EQ(dump_results(slurm / "gsx.sqlite"), dump_results(local / "gsx.sqlite"));
 }

@@ -36,6 +36,41 @@ TEST(Plan, OnePackingServesTheWholeConfinementSweep) {
   EXPECT_EQ(count_kind(plan, StageKind::report), 1u);
 }
 
+// An imported run (cli/import_command.cpp): its files stand for pack, consolidate and shear.
+experiment::Experiment imported_experiment(const std::string& atoms_sha256) {
+  experiment::Experiment e;
+  e.name = "imported";
+  experiment::RunSpec run;
+  run.label = "liggghts";
+  run.config = {{"import", {{"engine", "liggghts"}, {"atoms", {{"sha256", atoms_sha256}}}}},
+                {"box", {{"lx", 1e-3}, {"ly", 2e-3}, {"lz", 1e-3}}},
+                {"outputs",
+                 {{"vtk", true},
+                  {"sample_interval", 1e-5},
+                  {"snapshot_interval", 1e-5},
+                  {"slip_snapshot_interval", 0.0}}},
+                {"analysis", {{"min_mu_drop", 0.01}}}};
+  e.runs.push_back(run);
+  return e;
+}
+
+TEST(Plan, AnImportedRunHasAnImportStageInPlaceOfPackConsolidateAndShear) {
+  const Plan plan = build_plan(imported_experiment("aa"), "v1");
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_EQ(plan.stage(0).kind, StageKind::import);
+  EXPECT_TRUE(plan.stage(0).inputs.empty());
+  EXPECT_EQ(plan.stage(0).placements.at(0).role, "import");
+  EXPECT_EQ(plan.stage(1).kind, StageKind::analyze);
+  EXPECT_EQ(plan.stage(1).placements.at(0).role, "analyze/0");
+  EXPECT_EQ(plan.stage(1).inputs, std::vector<std::string>{plan.stage(0).key});
+  EXPECT_EQ(plan.stage(2).kind, StageKind::events);
+  EXPECT_EQ(plan.stage(2).inputs, (std::vector<std::string>{plan.stage(0).key, plan.stage(1).key}));
+  EXPECT_EQ(plan.stage(3).kind, StageKind::report);
+  // Other files: every key changes.
+  const Plan other = build_plan(imported_experiment("bb"), "v1");
+  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_NE(plan.stage(i).key, other.stage(i).key);
+}
+
 TEST(Plan, StagesComeAfterTheirInputs) {
   const Plan plan = build_plan(sweep_experiment(), "v1");
   for (std::size_t i = 0; i < plan.size(); ++i) {

@@ -7,6 +7,7 @@
 #include "store/results_store.hpp"
 #include "store/schema_migrations.hpp"
 #include "test_experiments.hpp"
+#include "util/embedded_text.hpp"
 #include "util/sha256.hpp"
 
 namespace gsx::store {
@@ -49,6 +50,42 @@ TEST_F(StoreTest, RefusesADatabaseFromANewerGsx) {
     store.database().execute("PRAGMA user_version = 99");
   }
   EXPECT_THROW(ResultsStore::open_for_writing(dir_ / "gsx.sqlite"), SqliteError);
+}
+
+// Schema 6 rebuilds the stages table to admit imported runs' stages: a database of schema 5 with
+// a run in it keeps every row, every reference to its stages holds, and an import stage goes in.
+TEST_F(StoreTest, MigratingAFilledDatabaseToImportedRunsKeepsItsStages) {
+  {
+    Database db(dir_ / "gsx.sqlite", Database::Mode::read_write_create);
+    db.execute("PRAGMA foreign_keys = ON");
+    const auto migrations = embedded::schema_migrations();
+    for (std::size_t v = 0; v < 5; ++v) db.execute(migrations[v].text);
+    db.execute("PRAGMA user_version = 5");
+    db.execute(
+        "INSERT INTO experiments (name, experiment_hash, canonical_json, source, first_run_at, "
+        "last_run_at) VALUES ('e', 'h', '{}', 's', 't', 't');"
+        "INSERT INTO runs (experiment_id, run_label, protocol, confining_stress, shear_velocity, "
+        "n_particles, seed, lx, ly, lz, config_json) VALUES (1, 'r', 'constant_pressure', 1, 1, "
+        "1, 1, 1, 1, 1, '{}');"
+        "INSERT INTO stages (stage_key, kind, params_json, physics_version, threads, status) "
+        "VALUES ('a', 'pack', '{}', 'v', 1, 'done'), ('b', 'consolidate', '{}', 'v', 1, 'done');"
+        "INSERT INTO stage_inputs VALUES ('b', 0, 'a');"
+        "INSERT INTO run_stages VALUES (1, 'pack', 'a'), (1, 'consolidate', 'b');");
+  }
+  auto store = ResultsStore::open_for_writing(dir_ / "gsx.sqlite");
+  Database& db = store.database();
+  EXPECT_EQ(db.user_version(), current_schema_version());
+  EXPECT_EQ(count(db, "SELECT count(*) FROM stages WHERE status = 'done'"), 2);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM stage_inputs"), 1);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM pragma_foreign_key_check"), 0);
+  db.execute(
+      "INSERT INTO stages (stage_key, kind, params_json, physics_version, threads, status) "
+      "VALUES ('c', 'import', '{}', 'v', 1, 'pending')");
+  EXPECT_THROW(db.execute("INSERT INTO stages (stage_key, kind, params_json, physics_version, "
+                          "threads, status) VALUES ('d', 'other', '{}', 'v', 1, 'pending')"),
+               SqliteError);
+  // Its references are still enforced.
+  EXPECT_THROW(db.execute("INSERT INTO stage_inputs VALUES ('c', 0, 'missing')"), SqliteError);
 }
 
 // A run killed while the database was open leaves its last commits in gsx.sqlite-wal. A read of
