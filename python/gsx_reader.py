@@ -68,7 +68,9 @@ _CONTACT_COLUMNS = {
 }
 
 # Stage roles of a run (run_stages.role): "shear/<segment>", "analyze/<segment>", "consolidate",
-# "events". Rows of several segments are put in segment order, the consolidation first.
+# "events"; a run imported from LIGGGHTS has "import" in place of its shear segments. Rows of
+# several segments are put in segment order, the consolidation first.
+_SHEAR_ROLES = "(rs.role LIKE 'shear/%' OR rs.role = 'import')"
 _SEGMENT_ORDER = (
     "CASE WHEN rs.role = 'consolidate' THEN -1 "
     "ELSE CAST(substr(rs.role, instr(rs.role, '/') + 1) AS INTEGER) END"
@@ -273,17 +275,17 @@ class Workdir:
         """The time series (table time_series) of one run, or of every run for ``run=None``.
 
         Each row: ``experiment``, run_id, run_label, sample_label, protocol, confining_stress
-        (Pa), ``role`` (the run's stage: ``shear/<segment>``, ``consolidate``), then the table's
-        columns: stage_key, step, time (s since the start of shear), shear_displacement (m), mu
+        (Pa), ``role`` (the run's stage: ``shear/<segment>``, ``consolidate``, or ``import`` for
+        a run imported from LIGGGHTS), then the table's columns: stage_key, step, time (s since the start of shear), shear_displacement (m), mu
         (τ/σ), normal_stress, shear_stress (Pa), thickness (m), porosity, z_mean, kinetic_energy
         (J), inertial_number, phase, drive_displacement (m), shear_force, normal_force (N),
         plate_velocity_x, plate_velocity_y (m/s), force_ratio. Ordered by run, segment and step.
         Shear rows only, unless ``consolidation``: then the consolidation's rows come first,
         their time since the start of loading (``phase`` compressing or settling).
         """
-        roles = "rs.role LIKE 'shear/%'"
+        roles = _SHEAR_ROLES
         if consolidation:
-            roles = "(rs.role LIKE 'shear/%' OR rs.role = 'consolidate')"
+            roles = f"({_SHEAR_ROLES} OR rs.role = 'consolidate')"
         return self._run_rows("time_series", roles, "t.step", run)
 
     def network_measures(self, run: RunKey | None = None) -> pd.DataFrame:
@@ -345,8 +347,8 @@ class Workdir:
             frame = _frame(
                 db,
                 "SELECT r.run_id, r.run_label, rs.role, a.stage_key, a.path, a.sha256, a.bytes "
-                "FROM runs r JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role LIKE "
-                "'shear/%' JOIN artifacts a ON a.stage_key = rs.stage_key "
+                f"FROM runs r JOIN run_stages rs ON rs.run_id = r.run_id AND {_SHEAR_ROLES} "
+                "JOIN artifacts a ON a.stage_key = rs.stage_key "
                 "WHERE a.path GLOB 'snapshots/snapshot_*.tsv' "
                 f"AND r.run_id IN ({_marks(ids)}) ORDER BY r.run_id, a.path", ids)
         frame.insert(3, "snapshot",
@@ -371,7 +373,7 @@ class Workdir:
             run_id = self._run_ids(db, run, single=True)[0]
             found = db.execute(
                 "SELECT a.stage_key, a.sha256 FROM run_stages rs JOIN artifacts a "
-                "ON a.stage_key = rs.stage_key WHERE rs.run_id = ? AND rs.role LIKE 'shear/%' "
+                f"ON a.stage_key = rs.stage_key WHERE rs.run_id = ? AND {_SHEAR_ROLES} "
                 "AND a.path = ?", (run_id, name)).fetchone()
             particle_file = None
             if measures and self._has_table(db, "particle_snapshots"):

@@ -32,6 +32,8 @@ from pathlib import Path
 
 import networkx as nx
 
+import gsx_reader  # python/, on PYTHONPATH (tests/CMakeLists.txt)
+
 HERE = Path(__file__).resolve().parent
 INPUT = HERE / "liggghts" / "settled_grains.in"
 YOUNGS, POISSON, DENSITY = 1e8, 0.25, 2900  # the input script's material
@@ -222,6 +224,11 @@ class LiggghtsDumps(unittest.TestCase):
             # The lid moves at its fix move speed from the first dump on (timestep 1e-7 s).
             self.assertAlmostEqual(series[k][1], (step - steps[0]) * 1e-7, delta=1e-15)
             self.assertAlmostEqual(series[k][3], LID_SPEED * series[k][1], delta=1e-12)
+        # The Python reader takes an imported run as any other.
+        reader = gsx_reader.Workdir(workdir)
+        self.assertEqual(list(reader.time_series("lid")["step"]), steps)
+        snapshot = reader.snapshot("lid", 2)
+        self.assertEqual(snapshot.grain_count, n_particles)
         self.assertTrue((workdir / "figures" / "quicklook_lid.svg").exists())
         self.assertTrue((workdir / "vtk" / "lid.pvd").exists())
         # The same command again finds every stage done.
