@@ -360,11 +360,27 @@ class ExportedLayer(unittest.TestCase):
         with sqlite3.connect(f"file:{workdir / 'gsx.sqlite'}?immutable=1", uri=True) as db:
             series = db.execute("SELECT step, normal_stress, shear_stress, mu FROM "
                                 "run_time_series ORDER BY step").fetchall()
-            nodes = [n for n, in db.execute("SELECT nodes FROM run_network")]
+            network = db.execute("SELECT step, nodes, contacts FROM run_network "
+                                 "ORDER BY snapshot").fetchall()
             lx, lz, sigma = db.execute("SELECT lx, lz, confining_stress FROM runs").fetchone()
+            particle_files = dict(db.execute(
+                "SELECT p.snapshot, rs.stage_key || '/' || p.path FROM particle_snapshots p "
+                "JOIN run_stages rs ON rs.stage_key = p.stage_key"))
         self.assertEqual(len(series), 10)
-        self.assertEqual(nodes, [100] * 10)
         self.assertEqual(sigma, 500e3)
+        # Every snapshot's network is networkx's on the same dumps: the contacts between gouge
+        # grains (type 1) and the b of each.
+        atoms = read_dump(self.dir / "atoms.dump")
+        contacts = read_dump(self.dir / "contacts.dump")
+        for k, (step, nodes, edges) in enumerate(network):
+            graph, _ = expected_network(atoms[step], contacts[step])
+            self.assertEqual((nodes, edges), (100, graph.number_of_edges()), f"step {step}")
+            ids = sorted(graph.nodes)
+            b = nx.betweenness_centrality(graph, normalized=True)
+            with open(workdir / "stages" / particle_files[k], newline="") as f:
+                for r in csv.DictReader(f, delimiter="\t"):
+                    i = ids[int(r["particle"])]
+                    self.assertAlmostEqual(float(r["b"]), b[i], delta=1e-12, msg=f"atom {i}")
         # Timestep 0 is both a dump and a thermo line: "step time fx fy" of the gouge's force
         # on the top plate (layer.in).
         thermo = next(line.split() for line in self.thermo.splitlines()
