@@ -122,9 +122,16 @@ json import_file(const exec::Workdir& workdir, const std::string& source) {
   if (!std::filesystem::exists(copy)) {
     std::filesystem::create_directories(copy.parent_path());
     const auto temporary = copy.parent_path() / (".tmp." + sha);
-    std::filesystem::copy_file(source, temporary,
-                               std::filesystem::copy_options::overwrite_existing);
-    util::publish_file(temporary, copy);
+    try {
+      std::filesystem::copy_file(source, temporary,
+                                 std::filesystem::copy_options::overwrite_existing);
+      util::publish_file(temporary, copy);
+    } catch (...) {
+      // A disk that fills up keeps no partial copy.
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw;
+    }
   }
   return {{"file", relative.string()}, {"sha256", sha}};
 }

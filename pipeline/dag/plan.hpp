@@ -35,7 +35,7 @@ class Plan {
 std::size_t shear_segment_count(const nlohmann::json& config);
 
 // Per run: pack, consolidate, shear segments, an analyze stage per segment, events; a report for
-// the experiment. A run whose configuration has "import" (an imported run, liggghts/run_import.hpp)
+// the experiment. A run whose configuration has "import" (an imported run, cli/import_command.cpp)
 // has one import stage in place of pack, consolidate and shear, and one analyze stage.
 Plan build_plan(const experiment::Experiment& experiment, const std::string& physics_version);
 
