@@ -77,41 +77,34 @@ double quantity_option(const std::string& text, const char* option, const char* 
 // run. `applied_stress` and `drive_velocity` only scale mu and I, which are not used here.
 ImportedRunSummary read_run(const ImportArguments& args, const liggghts::DumpLayerOptions& options,
                             const std::vector<std::string>& keywords) {
+  ImportedRunSummary run;
+  double stress = 0;
+  dem::LayerSample last;
   try {
-    const auto atoms = network_io::read_dump(args.atoms);
-    const auto contacts = network_io::read_dump(args.contacts);
-    network_io::PairGranLocalColumns layout;
-    std::optional<liggghts::DumpLayerReader> reader;
-    try {
-      layout = network_io::pair_gran_local_columns(keywords, contacts.front().columns.size());
-      reader.emplace(options, layout);
-    } catch (const std::invalid_argument& e) {
-      throw UserError(fmt::format("{}: {}", args.contacts, e.what()), kBadInput);
-    }
-    const auto frames = liggghts::shared_timesteps(atoms, contacts);
-    if (frames.size() < 2) {
-      throw UserError(fmt::format("{} and {} share {} timestep(s); a run needs two at least",
-                                  args.atoms, args.contacts, frames.size()),
-                      kBadInput);
-    }
-    ImportedRunSummary run;
-    run.timesteps = frames.size();
-    const auto& bounds = atoms[frames.front().first].bounds;
-    for (int a = 0; a < 3; ++a) run.box[a] = bounds[a][1] - bounds[a][0];
-    double stress = 0;
-    liggghts::DumpLayerFrame frame;
-    for (const auto& [a, c] : frames) {
-      frame = reader->read(atoms[a], args.atoms, contacts[c], args.contacts);
-      stress += frame.sample.normal_stress;
-      if (run.grains == 0) run.grains = frame.snapshot.grain_count;
-    }
-    run.mean_normal_stress = stress / static_cast<double>(frames.size());
-    run.shear_velocity = frame.sample.shear_displacement / frame.sample.time;
-    run.snapshot_interval = frame.sample.time / static_cast<double>(frames.size() - 1);
-    return run;
+    run.timesteps = liggghts::read_layer_run(
+        args.atoms, args.contacts, keywords, options,
+        [&](const liggghts::DumpLayerFrame& frame, std::size_t k, std::size_t) {
+          if (k == 0) {
+            run.box = frame.box;
+            run.grains = frame.snapshot.grain_count;
+          }
+          stress += frame.sample.normal_stress;
+          last = frame.sample;
+        });
   } catch (const network_io::InputError& e) {
     throw UserError(e.what(), kBadInput);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(fmt::format("{}: {}", args.contacts, e.what()), kBadInput);
   }
+  if (run.timesteps < 2) {
+    throw UserError(fmt::format("{} and {} share {} timestep(s); a run needs two at least",
+                                args.atoms, args.contacts, run.timesteps),
+                    kBadInput);
+  }
+  run.mean_normal_stress = stress / static_cast<double>(run.timesteps);
+  run.shear_velocity = last.shear_displacement / last.time;
+  run.snapshot_interval = last.time / static_cast<double>(run.timesteps - 1);
+  return run;
 }
 
 // The file's SHA-256, with a copy of it kept as W/imports/<sha256>.dump (written once, whole).
@@ -139,7 +132,7 @@ json import_file(const exec::Workdir& workdir, const std::string& source) {
 // The analysis and output settings of an experiment's defaults, with the dumps' cadence.
 json default_section(const char* name) {
   const auto& schema = experiment::experiment_schema();
-  const auto section = schema.find_dotted(schema.root()["$defs"]["configuration"], name);
+  const auto section = schema.find_dotted(schema.root().at("$defs").at("configuration"), name);
   experiment::Diagnostics unused;
   return schema.canonicalize(*section, json::object(), std::string("/") + name, unused);
 }
@@ -159,13 +152,15 @@ experiment::Experiment imported_experiment(const ImportArguments& args, const js
       {"analysis", default_section("analysis")}};
   experiment::Experiment e;
   e.name = args.name;
-  e.source = "gsx import liggghts";
+  // The paths as given go to `source` (updated at every import), not into the hashed document:
+  // the same files imported from elsewhere are the same experiment, not a second version.
+  e.source = fmt::format("gsx import liggghts --atoms {} --contacts {}", args.atoms, args.contacts);
   e.canonical = {
       {"name", args.name},
       {"description",
-       fmt::format("A LIGGGHTS run imported by gsx import liggghts: atoms {} (SHA-256 {}), "
-                   "contacts {} (SHA-256 {}); {} timesteps, {} grains, mu = tau / {:g} Pa",
-                   args.atoms, import.at("atoms").at("sha256").get<std::string>(), args.contacts,
+       fmt::format("A LIGGGHTS run imported by gsx import liggghts: atoms dump SHA-256 {}, "
+                   "contacts dump SHA-256 {}; {} timesteps, {} grains, mu = tau / {:g} Pa",
+                   import.at("atoms").at("sha256").get<std::string>(),
                    import.at("contacts").at("sha256").get<std::string>(), run.timesteps, run.grains,
                    applied_stress)},
       {"run", config}};
@@ -236,18 +231,11 @@ void import_liggghts(const ImportArguments& args, int& exit_code) {
         "sets the applied one)",
         options.applied_stress);
   }
-  const json material{{"youngs_modulus", options.material.youngs_modulus},
-                      {"poisson_ratio", options.material.poisson_ratio},
-                      {"density", options.material.density}};
-  const json import{{"engine", "liggghts"},
-                    {"atoms", import_file(workdir, args.atoms)},
-                    {"contacts", import_file(workdir, args.contacts)},
-                    {"compute_keywords", keywords},
-                    {"gouge_types", args.gouge_types},
-                    {"material", material},
-                    {"timestep", options.timestep},
-                    {"applied_stress", options.applied_stress},
-                    {"drive_velocity", options.drive_velocity}};
+  json import = liggghts::to_json(options);
+  import["engine"] = "liggghts";
+  import["atoms"] = import_file(workdir, args.atoms);
+  import["contacts"] = import_file(workdir, args.contacts);
+  import["compute_keywords"] = keywords;
   const auto experiment = imported_experiment(args, import, run, options.applied_stress);
   const std::string version = stages::physics_version();
   const auto plan = dag::build_plan(experiment, version);

@@ -89,17 +89,17 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
     }
     for (std::size_t k = 0; k < n; ++k) row_of[k] = row_of_id.at(net.ids[k]);
   }
-  // Checked present by liggghts_snapshot.
+  // Checked present by liggghts_snapshot. Positions from a box that starts at x = 0, z = 0.
   const std::size_t x_column = *column_of(atoms, "x");
   const std::size_t y_column = *column_of(atoms, "y");
   const std::size_t z_column = *column_of(atoms, "z");
   const std::size_t radius_column = *column_of(atoms, "radius");
-  const auto position = [&](std::size_t k) {
+  std::vector<dem::Vec3> position(n);
+  for (std::size_t k = 0; k < n; ++k) {
     const std::size_t r = row_of[k];
-    return dem::Vec3(atoms.at(r, x_column) - atoms.bounds[0][0], atoms.at(r, y_column),
-                     atoms.at(r, z_column) - atoms.bounds[2][0]);
-  };
-  const auto radius = [&](std::size_t k) { return atoms.at(row_of[k], radius_column); };
+    position[k] = {atoms.at(r, x_column) - atoms.bounds[0][0], atoms.at(r, y_column),
+                   atoms.at(r, z_column) - atoms.bounds[2][0]};
+  }
 
   // Bodies: -1 gouge; plate grains below the gouge's mean height 0 (bottom), above it 1 (top).
   std::size_t gouge = 0;
@@ -107,7 +107,7 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
   for (std::size_t k = 0; k < n; ++k) {
     if (net.snapshot.is_plate[k]) continue;
     ++gouge;
-    gouge_y += position(k).y();
+    gouge_y += position[k].y();
   }
   if (gouge == 0) {
     throw InputError(atoms_file, atoms.first_line,
@@ -116,7 +116,7 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
   gouge_y /= static_cast<double>(gouge);
   std::vector<std::int32_t> body(n);
   for (std::size_t k = 0; k < n; ++k) {
-    body[k] = !net.snapshot.is_plate[k] ? -1 : position(k).y() < gouge_y ? 0 : 1;
+    body[k] = !net.snapshot.is_plate[k] ? -1 : position[k].y() < gouge_y ? 0 : 1;
   }
   // gsx's order: gouge grains, then the bottom plate's, then the top plate's, each by id.
   std::vector<std::size_t> order(n);
@@ -143,8 +143,8 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
   frame.has_velocity = velocity_columns.has_value();
   for (const std::size_t k : order) {
     const std::size_t r = row_of[k];
-    snap.position.push_back(position(k));
-    snap.radius.push_back(radius(k));
+    snap.position.push_back(position[k]);
+    snap.radius.push_back(atoms.at(r, radius_column));
     snap.body.push_back(body[k]);
     snap.velocity.push_back(velocity_columns ? dem::Vec3(atoms.at(r, (*velocity_columns)[0]),
                                                          atoms.at(r, (*velocity_columns)[1]),
@@ -243,6 +243,7 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
   top_velocity /= static_cast<double>(plate_grains[1]);
   if (snap.step == *first_step_) first_top_x_ = top_x;
 
+  for (int a = 0; a < 3; ++a) frame.box[a] = atoms.bounds[a][1] - atoms.bounds[a][0];
   const double area = lx * lz;
   s.step = snap.step;
   s.time = snap.time;
@@ -282,6 +283,44 @@ std::vector<std::pair<std::size_t, std::size_t>> shared_timesteps(
     pairs.emplace_back(a, it->second);
   }
   return pairs;
+}
+
+std::size_t read_layer_run(
+    const std::filesystem::path& atoms_path, const std::filesystem::path& contacts_path,
+    const std::vector<std::string>& compute_keywords, const DumpLayerOptions& options,
+    const std::function<void(const DumpLayerFrame&, std::size_t index, std::size_t count)>& visit) {
+  const auto atoms = network_io::read_dump(atoms_path);
+  const auto contacts = network_io::read_dump(contacts_path);
+  DumpLayerReader reader(options, network_io::pair_gran_local_columns(
+                                      compute_keywords, contacts.front().columns.size()));
+  const auto frames = shared_timesteps(atoms, contacts);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const auto& [a, c] = frames[k];
+    visit(reader.read(atoms[a], atoms_path.string(), contacts[c], contacts_path.string()), k,
+          frames.size());
+  }
+  return frames.size();
+}
+
+nlohmann::json to_json(const DumpLayerOptions& options) {
+  return {{"gouge_types", options.gouge_types},
+          {"material",
+           {{"youngs_modulus", options.material.youngs_modulus},
+            {"poisson_ratio", options.material.poisson_ratio},
+            {"density", options.material.density}}},
+          {"timestep", options.timestep},
+          {"applied_stress", options.applied_stress},
+          {"drive_velocity", options.drive_velocity}};
+}
+
+DumpLayerOptions dump_layer_options(const nlohmann::json& params) {
+  const nlohmann::json& material = params.at("material");
+  return {params.at("gouge_types").get<std::vector<int>>(),
+          {material.at("youngs_modulus").get<double>(), material.at("poisson_ratio").get<double>(),
+           material.at("density").get<double>()},
+          params.at("timestep").get<double>(),
+          params.at("applied_stress").get<double>(),
+          params.at("drive_velocity").get<double>()};
 }
 
 }  // namespace gsx::liggghts

@@ -17,8 +17,12 @@
 // are taken where the atoms dump has them, else zero (and so is the kinetic energy); masses are
 // the material's density times the grains' volumes; the inertial number is gsx's, with the
 // run's mean shear velocity for the drive's.
+#include <array>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +45,8 @@ struct DumpLayerOptions {
 struct DumpLayerFrame {
   dem::LayerSnapshot snapshot;
   dem::LayerSample sample;
-  bool has_velocity = false;  // vx vy vz in the atoms dump
+  std::array<double, 3> box{};  // lx, ly, lz of the timestep's box (m)
+  bool has_velocity = false;    // vx vy vz in the atoms dump
 };
 
 // A time-series row of `frame` in the columns of layer::time_series_header(); what the dumps do
@@ -73,5 +78,17 @@ class DumpLayerReader {
 std::vector<std::pair<std::size_t, std::size_t>> shared_timesteps(
     const std::vector<network_io::DumpFrame>& atoms,
     const std::vector<network_io::DumpFrame>& contacts);
+
+// A whole run: reads both dumps and hands every timestep they share, converted in order, to
+// `visit` with its index and their count; returns the count. Throws network_io::InputError for the
+// files and std::invalid_argument for keywords or options a layer cannot be read with.
+std::size_t read_layer_run(
+    const std::filesystem::path& atoms, const std::filesystem::path& contacts,
+    const std::vector<std::string>& compute_keywords, const DumpLayerOptions& options,
+    const std::function<void(const DumpLayerFrame&, std::size_t index, std::size_t count)>& visit);
+
+// The options as the import stage's parameters hold them, and back.
+nlohmann::json to_json(const DumpLayerOptions& options);
+DumpLayerOptions dump_layer_options(const nlohmann::json& params);
 
 }  // namespace gsx::liggghts

@@ -41,43 +41,28 @@ void run_import_stage(StageContext& context) {
   const json& p = context.params();
   const auto atoms_path = imported_file(context, p.at("atoms"));
   const auto contacts_path = imported_file(context, p.at("contacts"));
-  const auto atoms = network_io::read_dump(atoms_path);
-  const auto contacts = network_io::read_dump(contacts_path);
-  const auto layout = network_io::pair_gran_local_columns(
-      p.at("compute_keywords").get<std::vector<std::string>>(), contacts.front().columns.size());
-  const json& material = p.at("material");
-  liggghts::DumpLayerReader reader(
-      {p.at("gouge_types").get<std::vector<int>>(),
-       {material.at("youngs_modulus").get<double>(), material.at("poisson_ratio").get<double>(),
-        material.at("density").get<double>()},
-       p.at("timestep").get<double>(),
-       p.at("applied_stress").get<double>(),
-       p.at("drive_velocity").get<double>()},
-      layout);
-
-  const auto frames = liggghts::shared_timesteps(atoms, contacts);
   std::filesystem::create_directories(context.directory() / "snapshots");
   std::string rows = layer::time_series_header();
   json names = json::array();
   json sources = json::array();
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    if (context.stop_requested()) throw StageInterrupted();
-    const auto& [a, c] = frames[k];
-    const liggghts::DumpLayerFrame frame =
-        reader.read(atoms[a], atoms_path.string(), contacts[c], contacts_path.string());
-    const std::string name = "snapshots/" + layer::snapshot_name(k);
-    context.write_artifact(name, layer::format_snapshot(frame.snapshot));
-    rows += liggghts::time_series_row(frame);
-    names.push_back(name);
-    sources.push_back({{"snapshot", k}, {"timestep", atoms[a].timestep}});
-    context.report_progress(static_cast<double>(k + 1) / static_cast<double>(frames.size()),
-                            fmt::format("timestep {}", atoms[a].timestep));
-  }
+  const std::size_t count = liggghts::read_layer_run(
+      atoms_path, contacts_path, p.at("compute_keywords").get<std::vector<std::string>>(),
+      liggghts::dump_layer_options(p),
+      [&](const liggghts::DumpLayerFrame& frame, std::size_t k, std::size_t frames) {
+        if (context.stop_requested()) throw StageInterrupted();
+        const std::string name = "snapshots/" + layer::snapshot_name(k);
+        context.write_artifact(name, layer::format_snapshot(frame.snapshot));
+        rows += liggghts::time_series_row(frame);
+        names.push_back(name);
+        sources.push_back({{"snapshot", k}, {"timestep", frame.snapshot.step}});
+        context.report_progress(static_cast<double>(k + 1) / static_cast<double>(frames),
+                                fmt::format("timestep {}", frame.snapshot.step));
+      });
   context.write_artifact("time_series.tsv", rows);
   context.add_table("time_series", "time_series.tsv");
   const json segment{{"segment", 0},
                      {"first_snapshot", 0},
-                     {"snapshot_count", frames.size()},
+                     {"snapshot_count", count},
                      {"shear_start_time", 0.0},
                      {"snapshots", names}};
   context.write_artifact("segment.json", segment.dump(2) + "\n");
@@ -86,7 +71,7 @@ void run_import_stage(StageContext& context) {
                         {"contacts", p.at("contacts")},
                         {"timesteps", sources}};
   context.write_artifact("import.json", provenance.dump(2) + "\n");
-  spdlog::info("{} timestep(s) of {} and {} imported", frames.size(), atoms_path.string(),
+  spdlog::info("{} timestep(s) of {} and {} imported", count, atoms_path.string(),
                contacts_path.string());
 }
 
