@@ -296,8 +296,10 @@ class Workdir:
         ``snapshot``), step,
         time (s since the start of shear), shear_displacement, nodes, contacts, b_mean, b_max,
         b_p50, b_p90, b_p99 (b normalised as networkx ``normalized=True``), z_mean,
-        rattler_fraction, components, largest_component, mean_path_length (hops), pe_total (J),
-        b_ccdf_json (text: ``json.loads`` gives ``[[threshold, fraction], ...]``).
+        rattler_fraction, components, largest_component, mean_path_length (hops),
+        connected_fraction and b_mean_giant (b-bar in parts: b_mean = connected_fraction x
+        (mean_path_length - 1)/(nodes - 2)), z_bulk, bulk_grains, z_load_bearing, z_non_rattler
+        (NaN in a workdir of an older gsx), pe_total (J), b_ccdf_json (text: ``json.loads`` gives ``[[threshold, fraction], ...]``).
         """
         return self._run_rows("network_measures", "rs.role LIKE 'analyze/%'", "t.snapshot", run)
 
@@ -307,7 +309,8 @@ class Workdir:
         Each row: experiment, run_id, run_label, sample_label, protocol, confining_stress, role
         (``events``), then stage_key, event_index, t_start, t_end (s), mu_before, mu_after,
         mu_drop, b_mean_before, b_mean_peak, duration (s), thickness_change (m), z_mean_change,
-        b_peak_delay (s), b_spike_z, b_spike (1, 0, or NaN when untested).
+        b_peak_delay (s), b_peak_robust_z, b_peak_above_stick (1, 0, or NaN when untested),
+        event_class (major, intermediate, micro: analysis.major_mu_drop and micro_mu_drop).
         """
         return self._run_rows("slip_events", "rs.role = 'events'", "t.event_index", run)
 
@@ -315,10 +318,55 @@ class Workdir:
         """One row of slip statistics per run (table slip_statistics, schema version 4 on).
 
         Each row: experiment, run_id, run_label, sample_label, protocol, confining_stress, role,
-        then stage_key, events, spike_fraction, mean_mu_drop, b_slip_rate_r, b_slip_rate_lag
+        then stage_key, events, peak_above_stick_fraction, mean_mu_drop, b_slip_rate_r, b_slip_rate_lag
         (s), mean_normal_stress (Pa, the stress carried), mean_mu.
         """
         return self._run_rows("slip_statistics", "rs.role = 'events'", "t.stage_key", run)
+
+    def epoch_statistics(self, run: RunKey | None = None) -> pd.DataFrame:
+        """The superposed-epoch test per event class and signal (table epoch_statistics).
+
+        Each row: the run's columns, then event_class (major, intermediate, micro, all), signal
+        (b_mean, ln_path, ln_connected, z_mean, z_bulk, z_load_bearing, z_non_rattler,
+        thickness, mu), events, scored, positive, fraction (S > 0) with fraction_lo/hi (Wilson
+        95%), the same at random stick times (null_scored, null_positive, null_fraction,
+        null_lo, null_hi), noise (signal units), mean_s_scaled, mean_step, mean_dip with their
+        bootstrap bands (*_lo, *_hi), null_mean_dip, mean_recovery.
+        """
+        return self._run_rows("epoch_statistics", "rs.role = 'events'",
+                              "t.event_class, t.signal", run)
+
+    def epoch_profiles(self, run: RunKey | None = None) -> pd.DataFrame:
+        """Stacked profiles around slips (table epoch_profiles): per event_class, signal and
+        alignment (``time``: center in s from the slip's start; ``normalised``: in units of the
+        slip's duration), bin, center, mean of (signal - its W- mean), lo, hi (bootstrap 95%
+        band over events), events."""
+        return self._run_rows("epoch_profiles", "rs.role = 'events'",
+                              "t.event_class, t.signal, t.alignment, t.bin", run)
+
+    def slip_event_scores(self, run: RunKey | None = None) -> pd.DataFrame:
+        """Per event and signal (table slip_event_scores): s, s_scaled, step, dip, recovery."""
+        return self._run_rows("slip_event_scores", "rs.role = 'events'",
+                              "t.event_index, t.signal", run)
+
+    def stick_trends(self, run: RunKey | None = None) -> pd.DataFrame:
+        """The stick phase pooled (table stick_trends): per signal, sticks, samples, mean,
+        slope per unit phase and its bootstrap 95% band over cycles (slope_lo, slope_hi)."""
+        return self._run_rows("stick_trends", "rs.role = 'events'", "t.signal", run)
+
+    def precursor_skill(self, run: RunKey | None = None) -> pd.DataFrame:
+        """b-bar as a warning of a major slip (table precursor_skill): per score (b_detrended,
+        b_slope, ln_path; baselines mu, thickness, time_since_slip) and horizon (s): positives,
+        negatives, auc with auc_lo/hi, threshold, targets, warned, median_lead, lead_q1, lead_q3
+        (s), auc_mu, auc_with_mu, delta_auc with delta_lo/hi (NaN for mu itself)."""
+        return self._run_rows("precursor_skill", "rs.role = 'events'",
+                              "t.score, t.horizon", run)
+
+    def precursor_roc(self, run: RunKey | None = None) -> pd.DataFrame:
+        """The ROC curves (table precursor_roc): per score and horizon, point,
+        false_positive_rate, true_positive_rate, threshold."""
+        return self._run_rows("precursor_roc", "rs.role = 'events'",
+                              "t.score, t.horizon, t.point", run)
 
     def particle_snapshots(self, run: RunKey | None = None) -> pd.DataFrame:
         """The analyze stages' per-particle files (table particle_snapshots), one per snapshot.

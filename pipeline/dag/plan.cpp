@@ -94,6 +94,10 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
       constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
       json shear_params = pick(c, layer::kShearPaths, kSegment);
       shear_params["outputs"].erase(layer::kOutputsNotOfTheShear);
+      // Without slip snapshots the margin is not read: it leaves the shear's key alone.
+      if (shear_params.at("outputs").at("slip_snapshot_interval").get<double>() == 0) {
+        shear_params["outputs"].erase("slip_margin");
+      }
       const std::size_t segments = shear_segment_count(c);
       for (std::size_t k = 0; k < segments; ++k) {
         json params = shear_params;
@@ -108,11 +112,14 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
     std::vector<std::string> events_inputs = shear_keys;
     events_inputs.insert(events_inputs.end(), analyze_keys.begin(), analyze_keys.end());
     // The snapshots' reach sets the smallest window b-bar's peak is sought in.
-    constexpr std::array<std::string_view, 4> kEventsPaths{"analysis", "outputs.sample_interval",
-                                                           "outputs.snapshot_interval",
-                                                           "outputs.slip_snapshot_interval"};
-    events_keys.push_back(
-        make(StageKind::events, pick(c, kEventsPaths), std::move(events_inputs), 1, r, "events"));
+    constexpr std::array<std::string_view, 5> kEventsPaths{
+        "analysis", "outputs.sample_interval", "outputs.snapshot_interval",
+        "outputs.slip_snapshot_interval", "outputs.slip_margin"};
+    json events_params = pick(c, kEventsPaths);
+    // The events' statistics are part of the analysis (its version covers them).
+    events_params["analysis_version"] = gsx::network::kAnalysisVersion;
+    events_keys.push_back(make(StageKind::events, std::move(events_params),
+                               std::move(events_inputs), 1, r, "events"));
   }
   json report_params = json::object();
   report_params["experiment"] = experiment.name;

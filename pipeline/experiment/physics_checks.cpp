@@ -106,6 +106,13 @@ void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& war
                            "would have no snapshots{}",
                            min_mu_drop, in_run));
   }
+  const double major_drop = c.at("analysis").at("major_mu_drop").get<double>();
+  if (c.at("analysis").at("micro_mu_drop").get<double>() > major_drop) {
+    errors.add(where(run, "analysis.micro_mu_drop"),
+               fmt::format("must be at most analysis.major_mu_drop {:g}: a drop cannot be both a "
+                           "microslip and a major slip{}",
+                           major_drop, in_run));
+  }
   if (snapshot_interval < sample_interval) {
     errors.add(
         where(run, "outputs.snapshot_interval"),

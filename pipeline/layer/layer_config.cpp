@@ -63,8 +63,9 @@ dem::ShearParams shear(const json& c) {
 
 SlipSampling slip_sampling(const json& c) {
   const json& o = c.at("outputs");
+  // A configuration an older gsx recorded has no slip_margin: it kept one sample interval.
   return {o.at("slip_snapshot_interval").get<double>(), o.at("slip_trigger_drop").get<double>(),
-          o.at("slip_snapshots").get<std::size_t>()};
+          o.value("slip_margin", 0.0), o.at("slip_snapshots").get<std::size_t>()};
 }
 
 LayerConfig layer_config(const json& c) {

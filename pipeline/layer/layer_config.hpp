@@ -33,12 +33,14 @@ inline constexpr std::array<std::string_view, 3> kShearPaths{"shear.velocity",
 inline constexpr std::string_view kOutputsNotOfTheShear = "vtk";
 dem::ShearParams shear(const nlohmann::json& configuration);
 
-// Snapshots through slips (outputs.slip_snapshot_interval, slip_trigger_drop, slip_snapshots):
+// Snapshots through slips (outputs.slip_snapshot_interval, slip_trigger_drop, slip_margin,
+// slip_snapshots):
 // read by the shear run driver (layer/slip_recorder.hpp), not the engine; part of kShearPaths'
 // outputs.
 struct SlipSampling {
   double interval = 0;       // s between the states offered to the recorder; 0: off
   double trigger_drop = 0;   // of mu, the recorder's detector hysteresis
+  double margin = 0;         // s kept before each slip's peak and after its trough
   std::size_t per_slip = 0;  // states written per slip: between this and twice this
 };
 SlipSampling slip_sampling(const nlohmann::json& configuration);

@@ -247,7 +247,7 @@ ShearRunResult run_shear(const fs::path& dir, const std::function<ShearStart()>&
   SlipRecorderParams recording;
   if (sampling.interval > 0 && shear.sample_interval > 0) {
     recording.state_every = std::max<std::uint64_t>(1, layer.steps_for(sampling.interval));
-    recording.margin = layer.steps_for(shear.sample_interval);
+    recording.margin = layer.steps_for(std::max(sampling.margin, shear.sample_interval));
   }
   recording.drop = sampling.trigger_drop;
   recording.per_slip = sampling.per_slip;

@@ -41,6 +41,7 @@ PaperFigures paper_figures(store::Database& db, const std::string& experiment,
   time_figures(db, experiment, runs, options, out);
   map_figures(db, experiment, runs, workdir, options, out);
   sample_figures(db, experiment, runs, options, out);
+  claims_figures(db, experiment, runs, out);
   return out;
 }
 

@@ -65,6 +65,9 @@ void sample_figures(store::Database& db, const std::string& experiment,
                     const std::vector<RunInfo>& runs, const ReportOptions& options,
                     PaperFigures& out);
 
+// The claims statistics of each run: stacked profiles around slips and ROC curves.
+void claims_figures(store::Database& db, const std::string& experiment,
+                    const std::vector<RunInfo>& runs, PaperFigures& out);
 // A run's name in titles, with the spring-slider departure said when it has one.
 std::string run_title(const RunInfo& run);
 

@@ -48,16 +48,16 @@ RunSlipStatistics slip_statistics(const RunSignals& s, const SlipStatisticsOptio
     if (!response.events.empty() && std::isfinite(response.events[k].background)) {
       const network::EventResponse& r = response.events[k];
       if (std::isfinite(r.noise) && r.noise > 0) {
-        row.b_spike_z = (r.peak - r.background) / r.noise;
+        row.b_peak_robust_z = (r.peak - r.background) / r.noise;
       }
-      row.b_spike = r.spike;
+      row.b_peak_above_stick = r.spike;
     }
     drops += e.drop();
     out.events.push_back(row);
   }
   if (!events.empty()) {
     out.mean_mu_drop = drops / static_cast<double>(events.size());
-    out.spike_fraction = response.events.empty() ? 0.0 : response.spike_fraction;
+    out.peak_above_stick_fraction = response.events.empty() ? 0.0 : response.spike_fraction;
   }
   if (s.snapshot_t.size() > static_cast<std::size_t>(2 * options.correlation_max_lag + 3)) {
     const network::CrossCorrelation c = network::slip_rate_correlation(

@@ -11,10 +11,13 @@
 
 namespace gsx::stages {
 
-// A run's signals, time since the start of shear: the time series and the snapshots' b-bar.
+// A run's signals, time since the start of shear: the time series and the snapshots' measures
+// (network_measures; NaN where a snapshot has no value, e.g. z_bulk without plates).
 struct RunSignals {
-  std::vector<double> t, mu, thickness, z_mean, normal_stress;
+  std::vector<double> t, mu, thickness, z_mean, normal_stress, shear_displacement;
   std::vector<double> snapshot_t, b_mean;
+  std::vector<double> mean_path_length, connected_fraction, snapshot_z_mean, z_bulk, z_load_bearing,
+      z_non_rattler;
 };
 
 struct SlipStatisticsOptions {
@@ -31,18 +34,18 @@ struct SlipStatisticsOptions {
 
 struct SlipEventStatistics {
   network::SlipEvent event;
-  double thickness_change = 0;          // h(t_end) - h(t_start), m (negative: compaction)
-  double z_mean_change = 0;             // z-bar(t_end) - z-bar(t_start)
-  std::optional<double> b_mean_before;  // the last snapshot at or before t_start
-  std::optional<double> b_mean_peak;    // the largest b-bar in the window
-  std::optional<double> b_peak_delay;   // t of that peak - t_start, s
-  std::optional<double> b_spike_z;      // (peak - stick background) / its robust std
-  std::optional<bool> b_spike;          // empty: no stick phase before it to test against
+  double thickness_change = 0;             // h(t_end) - h(t_start), m (negative: compaction)
+  double z_mean_change = 0;                // z-bar(t_end) - z-bar(t_start)
+  std::optional<double> b_mean_before;     // the last snapshot at or before t_start
+  std::optional<double> b_mean_peak;       // the largest b-bar in the window
+  std::optional<double> b_peak_delay;      // t of that peak - t_start, s
+  std::optional<double> b_peak_robust_z;   // (peak - stick background) / its robust std
+  std::optional<bool> b_peak_above_stick;  // empty: no stick phase before it to test against
 };
 
 struct RunSlipStatistics {
   std::vector<SlipEventStatistics> events;
-  double spike_fraction = 0;  // events with a b-bar spike / events tested (0 if none)
+  double peak_above_stick_fraction = 0;  // events with a b-bar spike / events tested (0 if none)
   std::optional<double> mean_mu_drop;
   std::optional<double> b_slip_rate_r;    // largest Pearson r of b-bar with -dmu/dt over lags
   std::optional<double> b_slip_rate_lag;  // its lag, s (positive: b-bar lags the slip rate)

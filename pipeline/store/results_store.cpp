@@ -24,8 +24,10 @@ bool on_network_filesystem(const std::filesystem::path& directory) {
          type == 0x0BD00BD0 || type == 0x47504653 || type == 0x65735546;
 }
 
-const std::set<std::string> kResultTables{"time_series", "network_measures", "particle_snapshots",
-                                          "slip_events", "slip_statistics"};
+const std::set<std::string> kResultTables{
+    "time_series",     "network_measures",  "particle_snapshots", "slip_events",
+    "slip_statistics", "slip_event_scores", "epoch_statistics",   "epoch_profiles",
+    "stick_trends",    "precursor_skill",   "precursor_roc"};
 
 std::vector<std::string> split_tabs(const std::string& line) {
   std::vector<std::string> fields;

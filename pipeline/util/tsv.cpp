@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace gsx::util {
@@ -47,6 +48,17 @@ std::vector<double> TsvTable::numbers(const std::string& name) const {
   std::vector<double> values;
   values.reserve(rows.size());
   for (const auto& row : rows) values.push_back(std::stod(row.at(c)));
+  return values;
+}
+
+std::vector<double> TsvTable::numbers_or_nan(const std::string& name) const {
+  const std::size_t c = column(name);
+  std::vector<double> values;
+  values.reserve(rows.size());
+  for (const auto& row : rows) {
+    const std::string& field = row.at(c);
+    values.push_back(field.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(field));
+  }
   return values;
 }
 

@@ -18,6 +18,8 @@ struct TsvTable {
   std::vector<std::vector<std::string>> rows;
   std::size_t column(const std::string& name) const;  // throws std::runtime_error if absent
   std::vector<double> numbers(const std::string& name) const;
+  // As numbers, with NaN for an empty field (a value a row does not have).
+  std::vector<double> numbers_or_nan(const std::string& name) const;
 };
 
 TsvTable read_tsv(const std::filesystem::path& path);

@@ -180,12 +180,12 @@ class ReadsWorkdirTest(unittest.TestCase):
             self.db, "SELECT mu_drop FROM run_slip_events WHERE run_id = 2 "
             "ORDER BY event_index"))
         self.assertEqual(second["event_index"].tolist(), list(range(len(second))))
-        self.assertTrue(second["b_spike"].isna().all())
+        self.assertTrue(second["b_peak_above_stick"].isna().all())
 
     def test_tables_without_rows_have_their_columns(self) -> None:
         statistics = self.wd.slip_statistics()
         self.assertEqual(len(statistics), 0)
-        self.assertIn("spike_fraction", statistics.columns)
+        self.assertIn("peak_above_stick_fraction", statistics.columns)
         particles = self.wd.particle_snapshots()
         self.assertEqual(len(particles), 0)
         self.assertIn("sha256", particles.columns)

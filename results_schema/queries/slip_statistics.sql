@@ -4,7 +4,7 @@
 -- Parameters (gsx query --param NAME=VALUE; unbound: every one): :experiment, :run (run_label).
 SELECT s.experiment, s.run_label, s.protocol, s.confining_stress / 1e6 AS nominal_mpa,
        s.mean_normal_stress / 1e6 AS carried_mpa, s.mean_mu, s.events, s.mean_mu_drop,
-       s.spike_fraction, s.b_slip_rate_r, s.b_slip_rate_lag,
+       s.peak_above_stick_fraction, s.b_slip_rate_r, s.b_slip_rate_lag,
        avg(e.duration) AS mean_duration, avg(e.thickness_change) AS mean_dh,
        avg(e.z_mean_change) AS mean_dz, avg(e.b_mean_peak - e.b_mean_before) AS mean_b_spike,
        avg(e.b_peak_delay) AS mean_b_peak_delay

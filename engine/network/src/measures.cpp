@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "components.hpp"
+#include "gsx/network/coordination.hpp"
 
 namespace gsx::network {
 namespace {
@@ -60,6 +61,16 @@ SnapshotAnalysis summarize(const Snapshot& snapshot, const ContactGraph& graph,
   summary.components = components.components;
   summary.largest_component = components.largest;
   summary.mean_path_length = betweenness.mean_path_length();
+  if (components.largest >= 3) {
+    const auto pairs = [](std::size_t k) {
+      return static_cast<double>(k) * static_cast<double>(k - 1);
+    };
+    summary.connected_fraction = pairs(components.largest) / pairs(n);
+    summary.b_mean_giant =
+        (summary.mean_path_length - 1.0) / static_cast<double>(components.largest - 2);
+  }
+  summary.z_non_rattler = non_rattler_coordination(graph);
+  if (snapshot.has_forces()) summary.z_load_bearing = load_bearing_coordination(snapshot, graph);
   summary.has_pe = !particles.pe.empty();
   summary.pe_total = std::accumulate(particles.pe.begin(), particles.pe.end(), 0.0);
   summary.b_ccdf = ccdf(particles.b, ccdf_grid());

@@ -13,7 +13,9 @@ gsx_network_test(test_network_engine LABELS unit
   SOURCES contact_graph_test.cpp betweenness_small_graphs_test.cpp
           betweenness_random_graphs_test.cpp betweenness_fixture_test.cpp
           incremental_betweenness_test.cpp approximate_betweenness_test.cpp measures_test.cpp
-          slip_events_test.cpp event_response_test.cpp
+          slip_events_test.cpp event_response_test.cpp resampling_test.cpp
+          epoch_statistics_test.cpp stick_trend_test.cpp precursor_skill_test.cpp
+          logistic_gain_test.cpp
   LIBS gsx_network)
 
 # The CSV reader and the command live in gsx_pipeline.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <gsx/network/coordination.hpp>
 
 namespace gsx::network {
 namespace {
@@ -87,6 +88,54 @@ TEST(Measures, NoForcesNoPe) {
   const SnapshotAnalysis a = analyze_snapshot(s);
   EXPECT_FALSE(a.summary.has_pe);
   EXPECT_TRUE(a.particles.pe.empty());
+}
+
+// b-bar in parts: on a random graph with a giant component and rattlers, the exact betweenness's
+// mean equals connected_fraction x (l - 1)/(N - 2) once the small components are cut off, and
+// b_mean_giant is the b-bar of the giant component analysed alone.
+TEST(Measures, BbarSplitsIntoConnectedFractionAndPathLength) {
+  Snapshot s;
+  s.particle_count = 40;
+  // A 6 x 5 grid (nodes 0-29) with a diagonal or two, then 10 isolated rattlers (30-39).
+  for (ParticleId r = 0; r < 6; ++r) {
+    for (ParticleId c = 0; c < 5; ++c) {
+      const ParticleId v = 5 * r + c;
+      if (c + 1 < 5) s.contacts.push_back({v, v + 1});
+      if (r + 1 < 6) s.contacts.push_back({v, v + 5});
+    }
+  }
+  s.contacts.push_back({0, 6});
+  s.contacts.push_back({13, 19});
+  const SnapshotSummary all = analyze_snapshot(s).summary;
+  ASSERT_EQ(all.largest_component, 30u);
+  EXPECT_DOUBLE_EQ(all.connected_fraction, 30.0 * 29.0 / (40.0 * 39.0));
+  EXPECT_NEAR(all.b_mean, all.connected_fraction * (all.mean_path_length - 1) / 38.0,
+              1e-12 * all.b_mean);
+  Snapshot giant = s;
+  giant.particle_count = 30;
+  const SnapshotSummary alone = analyze_snapshot(giant).summary;
+  EXPECT_DOUBLE_EQ(alone.connected_fraction, 1.0);
+  EXPECT_NEAR(all.b_mean_giant, alone.b_mean, 1e-12 * alone.b_mean);
+}
+
+// The coordination variants on the star, pair and rattler: Thornton's (2C - N1)/(N - N0 - N1)
+// keeps only the star's centre (2 x 4 - 5 ends of z = 1 grains over 7 - 1 - 5 grains); the
+// load-bearing contacts are those above 0.1 of the mean f_n of the gouge contacts (all four).
+TEST(Measures, CoordinationWithoutRattlersAndOfLoadBearingContacts) {
+  Snapshot s = small_snapshot();
+  SnapshotSummary m = analyze_snapshot(s).summary;
+  EXPECT_DOUBLE_EQ(m.z_non_rattler, (8.0 - 5.0) / 1.0);
+  EXPECT_DOUBLE_EQ(m.z_load_bearing, 8.0 / 7.0);
+  s.forces[3].fn = 0.1;  // mean f_n 1.525: the pair 4-5 carries less than a tenth of it
+  m = analyze_snapshot(s).summary;
+  EXPECT_DOUBLE_EQ(m.z_load_bearing, 6.0 / 7.0);
+  s.contacts.push_back({1, 0});  // listed twice: still one contact
+  s.forces.push_back({100.0, 0.0, 1.0, 1.0});
+  EXPECT_DOUBLE_EQ(analyze_snapshot(s).summary.z_load_bearing, 6.0 / 7.0);
+  const ContactGraph g = ContactGraph::from_snapshot(s);
+  const std::vector<std::uint8_t> centre_and_pair{1, 0, 0, 0, 1, 1, 0};
+  EXPECT_DOUBLE_EQ(mean_degree(g, centre_and_pair), 5.0 / 3.0);
+  EXPECT_THROW(mean_degree(g, std::vector<std::uint8_t>(3, 1)), std::invalid_argument);
 }
 
 }  // namespace

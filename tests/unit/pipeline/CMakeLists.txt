@@ -6,7 +6,7 @@ add_executable(test_pipeline_unit
   stage_key_test.cpp plan_test.cpp store_test.cpp workdir_lock_test.cpp manifest_test.cpp
   json_diff_test.cpp chart_test.cpp test_experiments.cpp scene_parse_test.cpp
   layer_config_test.cpp layer_scene_test.cpp layer_files_test.cpp dem_stages_test.cpp
-  slip_statistics_test.cpp slip_recorder_test.cpp report_test.cpp json_input_test.cpp
+  slip_statistics_test.cpp claims_statistics_test.cpp slip_recorder_test.cpp report_test.cpp json_input_test.cpp
   executor_parts_test.cpp scene_checks_test.cpp vtk_polydata_test.cpp liggghts_dump_test.cpp
   dump_layer_test.cpp)
 target_link_libraries(test_pipeline_unit PRIVATE gsx_pipeline GTest::gtest_main gsx_compiler_policy)

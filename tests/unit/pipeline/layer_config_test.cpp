@@ -76,6 +76,8 @@ TEST(LayerConfig, ThePlanGivesEachDemStageExactlyItsDeclaredPaths) {
     if (stage.kind == dag::StageKind::shear) {
       json expected = picked(c, kShearPaths);
       expected["outputs"].erase(kOutputsNotOfTheShear);
+      // Without slip snapshots the recorder's margin is not read, and not in the key.
+      if (c["outputs"]["slip_snapshot_interval"] == 0) expected["outputs"].erase("slip_margin");
       expected["shear"]["segment_displacement"] = c["shear"]["segment_displacement"];
       expected["segment"] = stage.params["segment"];
       EXPECT_EQ(stage.params, expected);

@@ -134,13 +134,13 @@ TEST(Plan, ExtendingTheShearReusesFinishedSegments) {
 }
 
 TEST(Plan, AnalyzeStagesCarryTheAnalysisVersion) {
-  // The network analysis's version is a parameter of the analyze stages only: a new analysis
-  // re-runs them (and events and report, which read them) but not the DEM stages.
+  // The network analysis's version is a parameter of the analyze and events stages only: a new
+  // analysis re-runs them (and the report, which reads them) but not the DEM stages.
   const Plan plan = build_plan(sweep_experiment(), "v1");
   for (const auto& s : plan.stages()) {
-    EXPECT_EQ(s.params.contains("analysis_version"), s.kind == StageKind::analyze)
-        << kind_name(s.kind);
-    if (s.kind == StageKind::analyze) {
+    const bool analysis = s.kind == StageKind::analyze || s.kind == StageKind::events;
+    EXPECT_EQ(s.params.contains("analysis_version"), analysis) << kind_name(s.kind);
+    if (analysis) {
       EXPECT_EQ(s.params["analysis_version"], gsx::network::kAnalysisVersion);
     }
   }

@@ -79,7 +79,8 @@ class Report : public ::testing::Test {
       const double t = 5e-4 * k;
       db.execute(fmt::format(
           "INSERT INTO network_measures VALUES ('analyze{}', {}, {}, {}, {}, {}, 40, {}, 0.1, 0, "
-          "0, 0, 4, 0.05, 1, {}, 10, 1e-9, '[[1e-4, 1], [1e-3, 0.5], [1e-2, 0.01]]')",
+          "0, 0, 4, 0.05, 1, {}, 10, 1e-9, '[[1e-4, 1], [1e-3, 0.5], [1e-2, 0.01]]', 0.9, 0.01, "
+          "4.1, 20, 3.9, 4.2)",
           r, k, k * 500, t, 0.1 * t, kGrains, 4e-3 / r, kGrains));
       std::string rows = "particle\tx\ty\tz\tradius\tb\tz_contacts\tpe\n";
       for (int g = 0; g < kGrains; ++g) {
@@ -96,12 +97,28 @@ class Report : public ::testing::Test {
       const double start = 1e-4 * (36 + 40 * e), end = start + 3e-4;
       db.execute(fmt::format(
           "INSERT INTO slip_events VALUES ('events{}', {}, {}, {}, 0.354, 0.3, 0.054, 1e-3, 2e-3, "
-          "3e-4, -1e-6, -0.1, 1e-4, 5, 1)",
+          "3e-4, -1e-6, -0.1, 1e-4, 5, 1, 'major')",
           r, e, start, end));
     }
     db.execute(
         fmt::format("INSERT INTO slip_statistics VALUES ('events{}', 5, 1, {}, 0.5, 0, {}, 0.33)",
                     r, 0.054 / r, sigma));
+    // The claims statistics: a stacked profile of b-bar around the major slips, one ROC curve.
+    for (int bin = 0; bin < 3; ++bin) {
+      db.execute(fmt::format(
+          "INSERT INTO epoch_profiles VALUES ('events{}', 'major', 'b_mean', 'normalised', {}, "
+          "{}, {}, 0, 2e-5, 5)",
+          r, bin, -0.5 + bin, 1e-5 * bin));
+    }
+    for (int point = 0; point < 3; ++point) {
+      db.execute(fmt::format(
+          "INSERT INTO precursor_roc VALUES ('events{}', 'b_detrended', 1e-4, {}, {}, {}, NULL)", r,
+          point, 0.5 * point, std::min(1.0, 0.7 * point)));
+    }
+    db.execute(fmt::format(
+        "INSERT INTO precursor_skill (stage_key, score, horizon, positives, negatives, auc, "
+        "targets, warned) VALUES ('events{}', 'b_detrended', 1e-4, 10, 90, 0.6, 5, 2)",
+        r));
   }
 
   ReportResult report() {
@@ -126,7 +143,7 @@ TEST_F(Report, DrawsEveryFigureKindAsSvgAndPngOnOnePage) {
   for (const auto& p : r.missing) ADD_FAILURE() << p.figure << ": " << p.message;
   const std::set<std::string> names = drawn(r);
   for (const char* figure : {"fig2ab_I", "fig2cd_I", "fig4_I", "fig5_I", "fig2ab_IV", "fig3",
-                             "fig6", "fig7a", "fig7b", "slip_statistics"}) {
+                             "fig6", "fig7a", "fig7b", "slip_statistics", "epochs_I", "roc_I"}) {
     EXPECT_TRUE(names.contains(figure)) << figure;
   }
   // The SVGs are XML (Python's parser, as a browser would refuse them).

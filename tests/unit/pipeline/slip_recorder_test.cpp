@@ -127,6 +127,42 @@ TEST(SlipRecorder, WritesOnlyRegularSnapshotsAndSlipsInTimeOrder) {
   EXPECT_EQ(regular, last / kRegularEvery);
 }
 
+// With a margin of 40 steps (outputs.slip_margin), each slip's windows on both sides are written
+// at the cadence of the slip: [t_start - 40, t_start) and (t_end, t_end + 40] hold about as many
+// states per step as the slip, and nothing further out but the regular snapshots.
+TEST(SlipRecorder, WritesTheMarginsOnBothSidesAtTheSlipsCadence) {
+  const std::vector<double> mu = stick_slip_mu(8);
+  const std::uint64_t last = mu.size() * kSampleEvery;
+  const auto events = events_of(mu);
+  constexpr std::uint64_t kMargin = 40;
+  Written w;
+  SlipRecorder recorder({1, kMargin, kDrop, 48}, 0, into(w));
+  feed(recorder, mu, 1, last, 1);
+  recorder.flush();
+  const auto written_in = [&](double from, double to) {
+    return std::count_if(w.steps.begin(), w.steps.end(), [&](std::uint64_t s) {
+      const auto t = static_cast<double>(s);
+      return t >= from && t < to && s % kRegularEvery != 0;
+    });
+  };
+  const auto margin = static_cast<double>(kMargin);
+  for (std::size_t k = 0; k + 1 < events.size(); ++k) {
+    const auto& e = events[k];
+    // The slip's stride: its states per step, inside [t_start, t_end).
+    const double density = static_cast<double>(written_in(e.t_start, e.t_end)) / e.duration();
+    const double before = static_cast<double>(written_in(e.t_start - margin, e.t_start)) / margin;
+    const double after = static_cast<double>(written_in(e.t_end, e.t_end + margin)) / margin;
+    EXPECT_NEAR(before, density, 0.5 * density + 0.05) << "before the slip at " << e.t_start;
+    EXPECT_NEAR(after, density, 0.5 * density + 0.05) << "after the slip at " << e.t_start;
+    // Between this slip's margin and the next one's, only regular snapshots.
+    const double gap_from = e.t_end + margin + 1;
+    const double gap_to = events[k + 1].t_start - margin - 1;
+    if (gap_to > gap_from) {
+      EXPECT_EQ(written_in(gap_from, gap_to), 0) << "after " << e.t_end;
+    }
+  }
+}
+
 // A resume point keeps the detector, the stride and the queue as texts.
 TEST(SlipRecorder, ARestoredRecorderWritesWhatTheOriginalWrites) {
   const std::vector<double> mu = stick_slip_mu(8);

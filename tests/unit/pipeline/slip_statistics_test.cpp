@@ -52,10 +52,10 @@ TEST(SlipStatistics, FindsEveryEventWithItsDropsAndBbarSpike) {
     ASSERT_TRUE(e.b_mean_peak.has_value()) << k;
     EXPECT_NEAR(*e.b_mean_peak, 6e-3, 2e-4) << k;
     EXPECT_GT(*e.b_peak_delay, e.event.duration()) << k;  // seen after the slip's end
-    EXPECT_EQ(e.b_spike, true) << k;
-    EXPECT_GT(*e.b_spike_z, 10) << k;
+    EXPECT_EQ(e.b_peak_above_stick, true) << k;
+    EXPECT_GT(*e.b_peak_robust_z, 10) << k;
   }
-  EXPECT_EQ(stats.spike_fraction, 1.0);
+  EXPECT_EQ(stats.peak_above_stick_fraction, 1.0);
   EXPECT_NEAR(*stats.mean_mu_drop, 0.045 + 0.05 / 40, 3e-3);
   EXPECT_EQ(stats.mean_normal_stress, 5e5);
   ASSERT_TRUE(stats.b_slip_rate_r.has_value());
@@ -69,9 +69,9 @@ TEST(SlipStatistics, AWindowShorterThanTheSnapshotCadenceMissesTheSpike) {
   const RunSlipStatistics stats = slip_statistics(synthetic_run(s), options);
   ASSERT_EQ(stats.events.size(), 6u);
   int spikes = 0;
-  for (const SlipEventStatistics& e : stats.events) spikes += e.b_spike.value_or(false);
+  for (const SlipEventStatistics& e : stats.events) spikes += e.b_peak_above_stick.value_or(false);
   EXPECT_EQ(spikes, 0);
-  EXPECT_EQ(stats.spike_fraction, 0.0);
+  EXPECT_EQ(stats.peak_above_stick_fraction, 0.0);
 }
 
 TEST(SlipStatistics, ARunWithoutSlipsHasNoEventsAndStillItsMeans) {
@@ -86,7 +86,7 @@ TEST(SlipStatistics, ARunWithoutSlipsHasNoEventsAndStillItsMeans) {
   const RunSlipStatistics stats = slip_statistics(run, {});
   EXPECT_TRUE(stats.events.empty());
   EXPECT_FALSE(stats.mean_mu_drop.has_value());
-  EXPECT_EQ(stats.spike_fraction, 0.0);
+  EXPECT_EQ(stats.peak_above_stick_fraction, 0.0);
   EXPECT_DOUBLE_EQ(stats.mean_normal_stress, 2.9e7);
 }
 

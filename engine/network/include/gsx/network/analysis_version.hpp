@@ -7,6 +7,7 @@
 namespace gsx::network {
 
 // 1: the first analysis. 2: per-source dependencies rounded at 2^(59 - bit_width(N)), not 62.
-inline constexpr int kAnalysisVersion = 2;
+// 3: b-bar in parts and the coordination variants per snapshot (issue 23).
+inline constexpr int kAnalysisVersion = 3;
 
 }  // namespace gsx::network

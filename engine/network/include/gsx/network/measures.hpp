@@ -39,6 +39,21 @@ struct SnapshotSummary {
   std::size_t largest_component = 0;        // nodes in the largest one
   // Mean hops over ordered pairs of distinct mutually reachable nodes; 0 without such pairs.
   double mean_path_length = 0.0;
+  // b-bar in parts (issue 23). Every shortest path between a connected pair of nodes has
+  // (hops - 1) interior nodes, so on a graph whose connected pairs all lie in its largest
+  // component b_mean = connected_fraction x (mean_path_length - 1) / (N - 2) exactly, with
+  //   connected_fraction = L(L-1) / (N(N-1)): the share of pairs the giant component connects
+  //                        (rises when rattlers rejoin it, as in a compaction), and
+  //   mean_path_length - 1: the paths' length (the paper's mechanism: lost contacts lengthen them);
+  // in logs, ln b_mean = ln connected_fraction + ln(mean_path_length - 1) - ln(N - 2).
+  // b_mean_giant = (mean_path_length - 1) / (L - 2) is the giant component's own b-bar.
+  // L the largest component's nodes, N all nodes (rattlers included); both 0 when L < 3.
+  double connected_fraction = 0.0;
+  double b_mean_giant = 0.0;
+  // Coordination without the plain z-bar's biases (coordination.hpp); z_load_bearing is 0
+  // without forces.
+  double z_non_rattler = 0.0;
+  double z_load_bearing = 0.0;
   bool has_pe = false;
   double pe_total = 0.0;         // sum of pe over the gouge particles (J)
   std::vector<double> b_ccdf{};  // at ccdf_grid()
