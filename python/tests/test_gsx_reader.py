@@ -491,6 +491,29 @@ class QuickstartWorkdirTest(unittest.TestCase):
         np.testing.assert_allclose(self.wd.slip_events(self.run_id)["mu_drop"],
                                    [row["mu_drop"] for row in events], rtol=1e-15)
 
+    def test_claims_tables_agree_with_gsx_query(self) -> None:
+        classes = self.gsx_query(f"SELECT event_class FROM run_slip_events "
+                                 f"WHERE run_id = {self.run_id} ORDER BY event_index")
+        self.assertEqual(self.wd.slip_events(self.run_id)["event_class"].tolist(),
+                         [row["event_class"] for row in classes])
+        parts = self.wd.network_measures(self.run_id)
+        # b-bar in parts: b_mean = f_conn (l - 1)/(N - 2) when the giant component holds every
+        # connected pair; pairs in smaller components only add to b_mean.
+        split = (parts["connected_fraction"] * (parts["mean_path_length"] - 1)
+                 / (parts["nodes"] - 2))
+        self.assertTrue((parts["b_mean"] >= split * (1 - 1e-12)).all())
+        self.assertTrue((parts["b_mean"] <= 1.5 * split).all())
+        for table, reader in (("epoch_statistics", self.wd.epoch_statistics),
+                              ("epoch_profiles", self.wd.epoch_profiles),
+                              ("slip_event_scores", self.wd.slip_event_scores),
+                              ("stick_trends", self.wd.stick_trends),
+                              ("precursor_skill", self.wd.precursor_skill),
+                              ("precursor_roc", self.wd.precursor_roc)):
+            with self.subTest(table=table):
+                count = self.gsx_query(f"SELECT count(*) AS n FROM run_{table} "
+                                       f"WHERE run_id = {self.run_id}")[0]["n"]
+                self.assertEqual(len(reader(self.run_id)), count)
+
     def test_snapshots_agree_with_their_analysis(self) -> None:
         listed = self.wd.snapshots(self.run_id)
         self.assertGreater(len(listed), 0)
