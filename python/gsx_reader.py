@@ -49,7 +49,7 @@ __all__ = ["Workdir", "Snapshot", "read_snapshot_file", "SCHEMA_VERSION"]
 
 # The newest migration of results_schema/migrations/ this reader knows; a newer database is still
 # read, with a warning (migrations so far have added columns and tables and redefined views).
-SCHEMA_VERSION = 6
+SCHEMA_VERSION = 7
 
 DATABASE_NAME = "gsx.sqlite"
 LOCK_NAME = "gsx.lock"

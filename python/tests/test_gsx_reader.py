@@ -498,11 +498,11 @@ class QuickstartWorkdirTest(unittest.TestCase):
                          [row["event_class"] for row in classes])
         parts = self.wd.network_measures(self.run_id)
         # b-bar in parts: b_mean = f_conn (l - 1)/(N - 2) when the giant component holds every
-        # connected pair; pairs in smaller components only add to b_mean.
+        # connected pair; pairs in smaller components only add to b_mean (the tiny layer is
+        # barely connected: its giant component holds three grains).
         split = (parts["connected_fraction"] * (parts["mean_path_length"] - 1)
                  / (parts["nodes"] - 2))
         self.assertTrue((parts["b_mean"] >= split * (1 - 1e-12)).all())
-        self.assertTrue((parts["b_mean"] <= 1.5 * split).all())
         for table, reader in (("epoch_statistics", self.wd.epoch_statistics),
                               ("epoch_profiles", self.wd.epoch_profiles),
                               ("slip_event_scores", self.wd.slip_event_scores),
