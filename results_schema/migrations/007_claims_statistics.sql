@@ -26,8 +26,8 @@ CREATE TABLE slip_event_scores (
   s           REAL,   -- mean over the slip's second half - max(mean W-, mean W+), signal units
   s_scaled    REAL,   -- s / the noise pooled over the run's W- windows
   step        REAL,   -- mean W+ - mean W-
-  dip         REAL,   -- min over the slip - mean W-
-  recovery    REAL,   -- mean W+ - min over the slip
+  dip         REAL,   -- mean over the slip's first half - mean of as many W- samples nearest it
+  recovery    REAL,   -- mean over the slip's second half - mean over its first half
   PRIMARY KEY (stage_key, event_index, signal)
 ) WITHOUT ROWID;
 
@@ -57,7 +57,7 @@ CREATE TABLE epoch_statistics (
   mean_dip       REAL,
   dip_lo         REAL,
   dip_hi         REAL,
-  null_mean_dip  REAL,              -- the dip at the pseudo-events (a minimum is biased low)
+  null_mean_dip  REAL,              -- the dip at the pseudo-events
   mean_recovery  REAL,
   PRIMARY KEY (stage_key, event_class, signal)
 ) WITHOUT ROWID;

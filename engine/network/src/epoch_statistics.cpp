@@ -61,16 +61,21 @@ EventScore score(const Placement& p, std::span<const double> t, std::span<const 
   EventScore e;
   const std::size_t need = std::max<std::size_t>(min_samples, 1);  // a mean needs a sample
   if (before.size() < need || after_w.size() < need || half.size() < need) return e;
-  const SampleRange slip = sample_range(at_or_after(t, p.t_start), half.end);
-  const double low = *std::min_element(x.begin() + slip.begin, x.begin() + slip.end);
+  // The dip: the slip's first half against as many samples of W- nearest it (a mean, not a
+  // minimum, whose depth would grow with the samples a slip or a pseudo-slip happens to hold).
+  const SampleRange first = sample_range(at_or_after(t, p.t_start), half.begin);
+  if (first.size() < need) return e;
+  const SampleRange before_first =
+      sample_range(before_all.end - std::min(before_all.size(), first.size()), before_all.end);
   e.scored = true;
   e.before = mean(x, before);
   e.after = mean(x, after_w);
-  e.s = mean(x, half) - std::max(e.before, e.after);
+  const double slip_half = mean(x, half);
+  e.s = slip_half - std::max(e.before, e.after);
   e.s_scaled = e.s / noise;
   e.step = e.after - e.before;
-  e.dip = low - e.before;
-  e.recovery = e.after - low;
+  e.dip = mean(x, first) - mean(x, before_first);
+  e.recovery = slip_half - mean(x, first);
   return e;
 }
 

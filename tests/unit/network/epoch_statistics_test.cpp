@@ -76,10 +76,12 @@ TEST(EpochStatistics, NoiseAloneScoresLikeItsNullNearOneThird) {
   EXPECT_GT(r.null_positive.trials, run.events.size() * 9 / 10);  // one per stick, nearly all
   EXPECT_LE(r.positive.lo, r.null_positive.fraction);
   EXPECT_GE(r.positive.hi, r.null_positive.fraction);
-  // The minimum of a slip's ~20 samples lies well below the mean of W-, at real and pseudo
-  // events alike: that bias is what null_mean_dip measures.
-  EXPECT_LT(r.null_mean_dip, -1.0);
-  EXPECT_NEAR(r.mean_dip, r.null_mean_dip, 0.3);
+  // The dip compares means of matched counts: for noise it centres on 0 at real and pseudo
+  // events alike, however many samples a pseudo-slip holds.
+  EXPECT_NEAR(r.null_mean_dip, 0.0, 0.15);
+  EXPECT_NEAR(r.mean_dip, 0.0, 0.15);
+  EXPECT_LT(r.mean_dip_band.lo, r.null_mean_dip);
+  EXPECT_GT(r.mean_dip_band.hi, r.null_mean_dip);
   EXPECT_LT(r.mean_step_band.lo, 0.0);
   EXPECT_GT(r.mean_step_band.hi, 0.0);
 }
@@ -101,16 +103,16 @@ TEST(EpochStatistics, StepDownAcrossMicroslipsGivesANegativeMeanStep) {
   EXPECT_GT(major.mean_step_band.lo, 0.0);
 }
 
+// The paper's z-bar at slip: a drop over the slip's first half, recovered in its second.
 TEST(EpochStatistics, DipInTheSlipGoesBelowTheNullDip) {
   const SyntheticRun run = make_run();
   const auto x = signal(run, 5, [](double t, const SlipEvent& e, std::size_t k) {
-    const double d = e.duration();
-    return k % 3 == 0 && t >= e.t_start + 0.25 * d && t <= e.t_start + 0.75 * d ? -2.0 : 0.0;
+    return k % 3 == 0 && t >= e.t_start && t < e.t_start + 0.5 * e.duration() ? -2.0 : 0.0;
   });
   const EpochResult r = epoch_statistics(run.majors, run.events, run.t, x, {});
   EXPECT_LT(r.mean_dip_band.hi, r.null_mean_dip);
   EXPECT_LT(r.mean_dip, r.null_mean_dip - 1.5);
-  EXPECT_GT(r.mean_recovery, 3.0);
+  EXPECT_GT(r.mean_recovery, 1.5);
 }
 
 // Margins wider than the sticks: the windows, the pooled noise and the profiles stop at the

@@ -40,10 +40,14 @@ struct EventScore {  // one event; NaN where not defined (all NaN unless scored)
   double s = kUndefined;         // mean of x over [t_start + d/2, t_end] - max(before, after)
   double s_scaled = kUndefined;  // s / EpochResult::noise
   double step = kUndefined;      // after - before: the change across the slip
-  double dip = kUndefined;       // min of x over [t_start, t_end] - before
-  double recovery = kUndefined;  // after - min of x over [t_start, t_end]
-  double before = kUndefined;    // mean of x over W- (its samples nearest the slip)
-  double after = kUndefined;     // mean of x over W+ (likewise)
+  // The paper's z-bar "drop and then recovery at slip": dip = mean of x over the slip's first
+  // half [t_start, t_start + d/2) - mean of as many W- samples nearest the slip; recovery = mean
+  // over the second half - mean over the first. Means of matched counts, so that the null's
+  // pseudo-slips, which hold fewer samples, score alike for noise (a minimum would not).
+  double dip = kUndefined;
+  double recovery = kUndefined;
+  double before = kUndefined;  // mean of x over W- (its samples nearest the slip)
+  double after = kUndefined;   // mean of x over W+ (likewise)
 };
 
 struct ProfilePoint {
@@ -69,7 +73,7 @@ struct EpochResult {
   double mean_recovery = kUndefined;
   // Bootstrap bands (resampling scored events) of the first three.
   Interval mean_s_scaled_band{}, mean_step_band{}, mean_dip_band{};
-  // Mean dip at the pseudo-events: a minimum over many samples is biased low, this is its null.
+  // Mean dip at the pseudo-events: the dip's null.
   double null_mean_dip = kUndefined;
   // x - before of each scored event, binned by t - t_start over [-margin, p90 of the durations
   // + margin] (samples up to the neighbouring slips only).
