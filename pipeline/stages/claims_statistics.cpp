@@ -8,7 +8,7 @@
 namespace gsx::stages {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using network::kUndefined;
 
 // One signal's finite samples, in time order.
 struct Signal {
@@ -30,10 +30,10 @@ Signal finite_samples(std::string name, const std::vector<double>& t, const std:
 
 // b-bar's parts in logs: ln b = ln f_conn + ln(l - 1) - ln(N - 2) (claims_statistics.hpp).
 double log_path(double mean_path_length) {
-  return mean_path_length > 1 ? std::log(mean_path_length - 1) : kNaN;
+  return mean_path_length > 1 ? std::log(mean_path_length - 1) : kUndefined;
 }
 double log_positive(double value) {
-  return value > 0 ? std::log(value) : kNaN;
+  return value > 0 ? std::log(value) : kUndefined;
 }
 
 // The signals of the epoch statistics and the stick trends: the snapshots' and the time series'.
@@ -59,7 +59,7 @@ std::vector<double> value_at(const std::vector<double>& series_t, const std::vec
   for (const double t : times) {
     const auto after = std::upper_bound(series_t.begin(), series_t.end(), t);
     out.push_back(after == series_t.begin()
-                      ? kNaN
+                      ? kUndefined
                       : x[static_cast<std::size_t>(after - series_t.begin()) - 1]);
   }
   return out;
@@ -69,24 +69,15 @@ std::vector<PrecursorRow> precursors(const RunSignals& s,
                                      std::span<const network::SlipEvent> events,
                                      std::span<const std::size_t> majors,
                                      const ClaimsOptions& options) {
-  // The snapshots with a b-bar, and their ln(l - 1).
-  std::vector<double> snapshot_t, b_mean, path;
-  for (std::size_t q = 0; q < s.snapshot_t.size(); ++q) {
-    if (!std::isfinite(s.b_mean[q])) continue;
-    snapshot_t.push_back(s.snapshot_t[q]);
-    b_mean.push_back(s.b_mean[q]);
-    path.push_back(log_path(s.mean_path_length[q]));
-  }
-  const network::StickSamples stick = network::stick_samples(events, snapshot_t);
-  std::vector<double> b_stick, path_stick;
-  for (const std::size_t i : stick.index) {
-    b_stick.push_back(b_mean[i]);
-    path_stick.push_back(path[i]);
-  }
+  // Every snapshot has a b-bar and a mean path (the analyze stage writes both); the features
+  // take them on the snapshots and keep the stick samples' values.
+  const network::StickSamples stick = network::stick_samples(events, s.snapshot_t);
+  std::vector<double> path_stick;
+  for (const std::size_t i : stick.index) path_stick.push_back(log_path(s.mean_path_length[i]));
   const std::vector<double> mu = value_at(s.t, s.mu, stick.t);
   std::vector<std::pair<std::string, std::vector<double>>> scores{
-      {"b_detrended", network::running_median_detrended(stick, b_stick, options.detrend_window)},
-      {"b_slope", network::causal_slope(stick, b_stick, options.slope_window)},
+      {"b_detrended", network::running_median_detrended(stick, s.b_mean, options.detrend_window)},
+      {"b_slope", network::causal_slope(stick, s.b_mean, options.slope_window)},
       {"ln_path", path_stick},
       {"mu", mu},
       {"thickness", value_at(s.t, s.thickness, stick.t)},

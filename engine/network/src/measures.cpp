@@ -7,22 +7,9 @@
 
 #include "components.hpp"
 #include "gsx/network/coordination.hpp"
+#include "sorted_quantile.hpp"
 
 namespace gsx::network {
-namespace {
-
-// Quantile of sorted values with linear interpolation between order statistics (Hyndman and
-// Fan type 7, the default of numpy and R).
-double quantile(const std::vector<double>& sorted, double level) {
-  if (sorted.empty()) return 0.0;
-  const double position = level * static_cast<double>(sorted.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  const double weight = position - static_cast<double>(below);
-  return sorted[below] + weight * (sorted[above] - sorted[below]);
-}
-
-}  // namespace
 
 SnapshotAnalysis summarize(const Snapshot& snapshot, const ContactGraph& graph,
                            const Betweenness& betweenness) {
@@ -56,7 +43,8 @@ SnapshotAnalysis summarize(const Snapshot& snapshot, const ContactGraph& graph,
   std::sort(sorted.begin(), sorted.end());
   summary.b_max = sorted.empty() ? 0.0 : sorted.back();
   for (std::size_t q = 0; q < kBQuantileLevels.size(); ++q)
-    summary.b_quantiles[q] = quantile(sorted, kBQuantileLevels[q]);
+    summary.b_quantiles[q] =
+        sorted.empty() ? 0.0 : detail::sorted_quantile(sorted, kBQuantileLevels[q]);
   const detail::ComponentCount components = detail::count_components(graph);
   summary.components = components.components;
   summary.largest_component = components.largest;

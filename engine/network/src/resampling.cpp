@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sorted_quantile.hpp"
+
 namespace gsx::network {
 namespace {
 
@@ -65,11 +67,7 @@ double quantile(std::vector<double> values, double p) {
   std::erase_if(values, [](double v) { return std::isnan(v); });
   if (values.empty()) return kUndefined;
   std::sort(values.begin(), values.end());
-  const double position = std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double fraction = position - static_cast<double>(below);
-  return values[below] + fraction * (values[above] - values[below]);
+  return detail::sorted_quantile(values, std::clamp(p, 0.0, 1.0));
 }
 
 Interval percentile_interval(std::vector<double> values, double confidence) {
