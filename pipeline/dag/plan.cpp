@@ -3,6 +3,7 @@
 #include <cmath>
 #include <gsx/network/analysis_version.hpp>
 
+#include "experiment/continuation.hpp"
 #include "layer/configuration_paths.hpp"
 #include "layer/layer_config.hpp"
 
@@ -17,6 +18,24 @@ json pick(const json& config, const Paths&... paths) {
   json out = json::object();
   (layer::pick_paths(config, paths, out), ...);
   return out;
+}
+
+// A shear segment's parameters but its index (layer/layer_config.hpp, kShearPaths): its length
+// sets its steps (stages/shear_stage.cpp); VTK files are the analyze stages'.
+json shear_parameters(const json& config) {
+  constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
+  json params = pick(config, layer::kShearPaths, kSegment);
+  params["outputs"].erase(layer::kOutputsNotOfTheShear);
+  // Without slip snapshots the margin is not read: it leaves the shear's key alone.
+  if (params.at("outputs").at("slip_snapshot_interval").get<double>() == 0) {
+    params["outputs"].erase("slip_margin");
+  }
+  return params;
+}
+
+json segment_parameters(json params, std::size_t segment) {
+  params["segment"] = segment;
+  return params;
 }
 
 }  // namespace
@@ -73,8 +92,10 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
   for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
     const json& c = experiment.runs[r].config;
     const int dem_threads = experiment.shear_threads;
+    // Outputs and analysis of the run's own shear (a continued run's continuation).
+    const json own = experiment::sheared_configuration(c);
     json analyze_params = {{"analysis_version", gsx::network::kAnalysisVersion}};
-    if (c.at("outputs").at("vtk").get<bool>()) {
+    if (own.at("outputs").at("vtk").get<bool>()) {
       analyze_params["vtk"] = {{"lx", c.at("box").at("lx")}, {"lz", c.at("box").at("lz")}};
     }
     std::vector<std::string> shear_keys;
@@ -85,24 +106,36 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
       analyze_keys.push_back(make(StageKind::analyze, analyze_params, {shear_keys.back()},
                                   experiment.analyze_threads, r, "analyze/0"));
     } else {
+      // A continued run (experiment/continuation.hpp) builds its source's stages up to the state
+      // it continues from, with its source's keys, under roles of its own ("source/shear/k": the
+      // run_* views hold only its own segments); its own segments follow, and only they are
+      // analysed and read by its events.
+      const json source = experiment::source_configuration(c);
       const std::string pack =
-          make(StageKind::pack, pick(c, layer::kPackingPaths), {}, dem_threads, r, "pack");
-      std::string previous =
-          make(StageKind::consolidate, pick(c, layer::kLoadingPaths, layer::kConsolidationPaths),
-               {pack}, dem_threads, r, "consolidate");
-      // A segment's length sets its steps (stages/shear_stage.cpp).
-      constexpr std::array<std::string_view, 1> kSegment{"shear.segment_displacement"};
-      json shear_params = pick(c, layer::kShearPaths, kSegment);
-      shear_params["outputs"].erase(layer::kOutputsNotOfTheShear);
-      // Without slip snapshots the margin is not read: it leaves the shear's key alone.
-      if (shear_params.at("outputs").at("slip_snapshot_interval").get<double>() == 0) {
-        shear_params["outputs"].erase("slip_margin");
+          make(StageKind::pack, pick(source, layer::kPackingPaths), {}, dem_threads, r, "pack");
+      std::string previous = make(StageKind::consolidate,
+                                  pick(source, layer::kLoadingPaths, layer::kConsolidationPaths),
+                                  {pack}, dem_threads, r, "consolidate");
+      std::size_t first_own = 0;
+      if (experiment::is_continued(c)) {
+        first_own = experiment::shared_segment_count(c);
+        const json params = shear_parameters(source);
+        for (std::size_t k = 0; k < first_own; ++k) {
+          previous = make(StageKind::shear, segment_parameters(params, k), {previous}, dem_threads,
+                          r, "source/shear/" + std::to_string(k));
+        }
       }
-      const std::size_t segments = shear_segment_count(c);
-      for (std::size_t k = 0; k < segments; ++k) {
-        json params = shear_params;
-        params["segment"] = k;
-        previous = make(StageKind::shear, std::move(params), {previous}, dem_threads, r,
+      const json params = shear_parameters(own);
+      const std::size_t segments = shear_segment_count(own);
+      for (std::size_t k = first_own; k < first_own + segments; ++k) {
+        json segment = segment_parameters(params, k);
+        // The continuation's first segment sets the new top plate mass; the checkpoint keeps it.
+        const json plates =
+            first_own > 0 ? c.at("continuation").value("plates", json::object()) : json::object();
+        if (k == first_own && plates.contains("mass")) {
+          segment["plates"]["mass"] = plates.at("mass");
+        }
+        previous = make(StageKind::shear, std::move(segment), {previous}, dem_threads, r,
                         "shear/" + std::to_string(k));
         shear_keys.push_back(previous);
         analyze_keys.push_back(make(StageKind::analyze, analyze_params, {previous},
@@ -115,7 +148,7 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
     constexpr std::array<std::string_view, 5> kEventsPaths{
         "analysis", "outputs.sample_interval", "outputs.snapshot_interval",
         "outputs.slip_snapshot_interval", "outputs.slip_margin"};
-    json events_params = pick(c, kEventsPaths);
+    json events_params = pick(own, kEventsPaths);
     // The events' statistics are part of the analysis (its version covers them).
     events_params["analysis_version"] = gsx::network::kAnalysisVersion;
     events_keys.push_back(make(StageKind::events, std::move(events_params),

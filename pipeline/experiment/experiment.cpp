@@ -6,6 +6,7 @@
 #include <cctype>
 #include <set>
 
+#include "experiment/continuation.hpp"
 #include "experiment/physics_checks.hpp"
 #include "experiment/run_expansion.hpp"
 #include "experiment/schema_validator.hpp"
@@ -210,7 +211,10 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   Diagnostics warnings;
   std::set<std::string> reported;
   Diagnostics run_errors;
-  for (const auto& run : experiment.runs) check_run_physics(run, run_errors, warnings);
+  for (const auto& run : experiment.runs) {
+    check_run_physics(run, run_errors, warnings);
+    check_continuation(run, run_errors, warnings);
+  }
   for (const auto& problem : run_errors.items()) {
     if (reported.insert(problem.path + problem.reason).second) {
       diagnostics.add(problem.path, problem.reason);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <gsx/dem/layer_params.hpp>
 
+#include "experiment/continuation.hpp"
+
 namespace gsx::experiment {
 namespace {
 
@@ -127,7 +129,9 @@ std::vector<RunSpec> expand_runs(const json& canonical, Diagnostics& diagnostics
         run.confining_stress = loading.at("confining_stress").get<double>();
         if (loading.contains("normal_force"))
           run.normal_force = loading.at("normal_force").get<double>();
-        run.shear_velocity = run.config.at("shear").at("velocity").get<double>();
+        // A continued run is known by the velocity it continues at.
+        run.shear_velocity =
+            sheared_configuration(run.config).at("shear").at("velocity").get<double>();
         run.n_particles = run.config.at("particles").at("count").get<std::int64_t>();
         run.seed = run.config.at("seed").get<std::int64_t>();
         runs.push_back(std::move(run));

@@ -98,6 +98,11 @@ json SchemaValidator::resolve(const json& schema) const {
 json SchemaValidator::canonicalize(const json& schema_in, const json& value,
                                    const std::string& path, Diagnostics& diagnostics) const {
   const json schema = resolve(schema_in);
+  // A key the schema names only to say why it cannot be given there (x-refused: the reason).
+  if (schema.contains("x-refused")) {
+    diagnostics.add(path, schema["x-refused"].get<std::string>());
+    return nullptr;
+  }
   if (schema.contains("x-unit")) {
     const std::string unit = schema["x-unit"].get<std::string>();
     double x = 0.0;
@@ -245,6 +250,7 @@ std::vector<std::string> SchemaValidator::leaf_paths(const json& schema) const {
   if (!node.contains("properties")) return paths;
   for (const auto& [name, sub] : node["properties"].items()) {
     const json resolved = resolve(sub);
+    if (resolved.contains("x-refused")) continue;
     if (resolved.contains("properties")) {
       for (const auto& below : leaf_paths(resolved)) paths.push_back(name + "." + below);
     } else {

@@ -2,8 +2,9 @@
 // Checks a JSON value against experiments/experiment.schema.json and returns it in canonical form
 // (quantities converted to SI numbers, defaults filled in). It understands the subset of JSON
 // Schema that file uses: $ref to #/$defs, type, properties, required, additionalProperties, enum,
-// minimum, maximum, exclusiveMinimum, exclusiveMaximum, items, minItems, default, plus one gsx
-// keyword, "x-unit": the SI unit of a quantity that may also be written as "500 kPa".
+// minimum, maximum, exclusiveMinimum, exclusiveMaximum, items, minItems, default, plus two gsx
+// keywords: "x-unit", the SI unit of a quantity that may also be written as "500 kPa", and
+// "x-refused", the reason a key named there cannot be given (a continued run's box).
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>

@@ -1,8 +1,10 @@
 // shear: one segment of the shear run (layer/shear_run.hpp, in the stage's work/ directory).
 // Segment 0 starts shearing the consolidated layer; segment k > 0 continues from segment k-1's
-// final state (its layer and where its slip detection stopped). The driver saves a resume point
-// every minute and when asked to stop; a rerun continues from it, and the engine's bit-identical
-// restart makes the finished segment the same as an uninterrupted one.
+// final state (its layer and where its slip detection stopped), under its own drive and outputs:
+// the same as segment k-1's, except at the first segment of a continued run
+// (experiment/continuation.hpp), which changes them and may carry a new top plate mass. The driver
+// saves a resume point every minute and when asked to stop; a rerun continues from it, and the
+// engine's bit-identical restart makes the finished segment the same as an uninterrupted one.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -40,6 +42,9 @@ void run_shear_stage(StageContext& context) {
                        previous.at("snapshot_count").get<std::size_t>();
       time_origin = previous.at("shear_start_time").get<double>();
       slip_detector = layer::slip_detector_from_json(previous.at("slip_detector"));
+      std::optional<double> plate_mass;
+      if (p.contains("plates")) plate_mass = p.at("plates").at("mass").get<double>();
+      layer.change_shear(layer::shear(p), plate_mass);
     }
     const double duration = p.at("shear").at("segment_displacement").get<double>() /
                             p.at("shear").at("velocity").get<double>();

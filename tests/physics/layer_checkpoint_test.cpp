@@ -126,6 +126,53 @@ TEST_P(LayerCheckpoint, ResumeIsBitIdenticalToNeverStopping) {
 
 INSTANTIATE_TEST_SUITE_P(DisplacementAndSpring, LayerCheckpoint, ::testing::Values(false, true));
 
+// change_shear, the velocity step of a continued run (experiment/continuation.hpp): changing
+// nothing changes no bit; a new velocity moves the plate at it from the next step; a new plate
+// mass is the plate's and the checkpoint's; a drive spring's velocity cannot change.
+TEST(LayerChangeShear, AVelocityStepMovesThePlateAtTheNewSpeedAndNoChangeChangesNoBit) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gsx_layer_change_" + std::to_string(::getpid()) + ".ckpt");
+  ShearParams shear;
+  shear.velocity = 0.05;
+  shear.sample_interval = 100 * 15e-9;
+  ShearedLayer layer = ShearedLayer::pack(small_layer(), 1);
+  layer.consolidate(LayerLoad{}, quick_consolidation());
+  layer.start_shear(shear);
+  layer.advance(1000);
+  layer.save(path);
+
+  ShearedLayer unchanged = ShearedLayer::load(path, 1);
+  unchanged.change_shear(shear);
+  unchanged.advance(500);
+  layer.advance(500);
+  expect_identical(layer, unchanged);
+
+  ShearedLayer slower = ShearedLayer::load(path, 1);
+  ShearParams slow = shear;
+  slow.velocity = 0.02;
+  slower.change_shear(slow, 3e-6);
+  const double before = slower.sample().shear_displacement;
+  slower.advance(500);
+  EXPECT_NEAR(slower.sample().shear_displacement - before, 0.02 * 500 * 15e-9, 1e-15);
+  EXPECT_EQ(slower.world().bodies()[1].mass, 3e-6);
+  slower.save(path);
+  const ShearedLayer reloaded = ShearedLayer::load(path, 1);
+  std::filesystem::remove(path);
+  EXPECT_EQ(reloaded.world().bodies()[1].mass, 3e-6);
+  EXPECT_EQ(reloaded.shear_params().velocity, 0.02);
+
+  ShearedLayer sprung = ShearedLayer::pack(small_layer(), 1);
+  sprung.consolidate(LayerLoad{}, quick_consolidation());
+  ShearParams spring = shear;
+  spring.drive_stiffness = 2e3;
+  sprung.start_shear(spring);
+  spring.velocity = 0.02;
+  EXPECT_THROW(sprung.change_shear(spring), std::invalid_argument);
+  spring.velocity = shear.velocity;
+  spring.drive_stiffness = 4e3;
+  EXPECT_THROW(sprung.change_shear(spring), std::invalid_argument);
+}
+
 TEST(LayerCheckpointFile, CorruptCheckpointIsRefused) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("gsx_layer_corrupt_" + std::to_string(::getpid()) + ".ckpt");

@@ -194,6 +194,34 @@ void ShearedLayer::start_shear(const ShearParams& params) {
   s.phase = LayerPhase::kShearing;
 }
 
+void ShearedLayer::change_shear(const ShearParams& params, std::optional<double> top_plate_mass) {
+  detail::LayerState& s = *state_;
+  if (s.phase != LayerPhase::kShearing) {
+    throw std::logic_error(std::string("change_shear: the layer is ") + to_string(s.phase) +
+                           ", not shearing");
+  }
+  validate(params);
+  detail::require(params.drive_stiffness == s.shear.drive_stiffness, "shear.drive_stiffness",
+                  "cannot change within a shear");
+  detail::require(params.drive_stiffness == 0 || params.velocity == s.shear.velocity,
+                  "shear.velocity",
+                  "cannot change under a drive spring (its driver would jump: it is at the "
+                  "velocity times the shear's time)");
+  RigidBody& top = s.world->mutable_bodies()[detail::kTopPlate];
+  if (top_plate_mass) {
+    detail::require(std::isfinite(*top_plate_mass) && *top_plate_mass >= 0, "plates.mass",
+                    "must be >= 0 (0: the mass of its grains)");
+    double mass = *top_plate_mass;
+    if (mass == 0) {
+      for (std::int32_t m : top.members) mass += s.world->particles().mass[m];
+    }
+    top.mass = mass;
+    s.spec.plate_mass = *top_plate_mass;
+  }
+  if (params.velocity != s.shear.velocity) detail::begin_drive(top, params);
+  s.shear = params;
+}
+
 void ShearedLayer::advance(std::uint64_t steps, const LayerCallbacks& callbacks) {
   detail::LayerState& s = *state_;
   if (s.phase != LayerPhase::kConsolidated && s.phase != LayerPhase::kShearing) {

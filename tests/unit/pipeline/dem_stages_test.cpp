@@ -10,6 +10,8 @@
 
 #include <atomic>
 #include <filesystem>
+#include <gsx/dem/layer.hpp>
+#include <gsx/dem/world.hpp>
 #include <map>
 #include <sstream>
 
@@ -252,6 +254,48 @@ TEST_F(DemStages, SlipSnapshotsAreExtraAndTheSameInAResumedSegment) {
     EXPECT_EQ(util::read_text_file(straight->directory() / name.get<std::string>()),
               util::read_text_file(resumed->directory() / name.get<std::string>()))
         << name;
+  }
+}
+
+// A continued run (experiment/continuation.hpp): the tiny layer's state after its first segment
+// sheared on at half the velocity with a heavier plate and denser samples. Its segment continues
+// the source's clock, displacement and snapshot numbering at the new speed and mass, and a stopped
+// and resumed continuation ends with the bytes of one never stopped.
+TEST_F(DemStages, AContinuedRunShearsOnFromItsSourcesStateAtItsOwnDrive) {
+  json d = json::parse(R"({"from_displacement": "20 um", "shear": {"velocity": "25 mm/s",
+      "displacement": "20 um"}, "plates": {"mass": "2e-7 kg"},
+      "outputs": {"sample_interval": "1.35 us"}})");
+  json document = tiny_experiment().canonical;
+  document["base"]["continuation"] = d;
+  experiment = experiment::parse_experiment(document.dump(), "continued.json");
+  plan = dag::build_plan(experiment, "test");
+  for (const char* role : {"pack", "consolidate", "source/shear/0"}) run(root / "straight", role);
+  const fs::path source = root / "straight" / stage("source/shear/0").key;
+  const auto continued = run(root / "straight", "shear/1");
+  const json a = json::parse(util::read_text_file(source / "segment.json"));
+  const json b = json::parse(util::read_text_file(continued->directory() / "segment.json"));
+  EXPECT_EQ(b["first_snapshot"], a["snapshot_count"]);
+  EXPECT_EQ(b["shear_start_time"], a["shear_start_time"]);
+  const auto before = util::read_tsv(source / "time_series.tsv");
+  const auto after = util::read_tsv(continued->directory() / "time_series.tsv");
+  const auto t = after.numbers("time");
+  const auto x = after.numbers("shear_displacement");
+  EXPECT_NEAR(t.front(), before.numbers("time").back() + 1.35e-6, 1e-9);
+  EXPECT_NEAR(x.front(), 20e-6, 1e-7);  // the source's end
+  EXPECT_NEAR(x.back() - x.front(), 0.025 * (t.back() - t.front()), 1e-12);
+  EXPECT_NEAR(t[1] - t[0], 1.35e-6, 1e-12);
+  const dem::ShearedLayer layer = dem::ShearedLayer::load(continued->directory() / "layer.ckpt");
+  EXPECT_EQ(layer.world().bodies()[1].mass, 2e-7);
+
+  for (const char* role : {"pack", "consolidate", "source/shear/0"}) run(root / "stopped", role);
+  stop = true;
+  EXPECT_THROW(run(root / "stopped", "shear/1"), StageInterrupted);
+  stop = false;
+  const auto resumed = run(root / "stopped", "shear/1");
+  for (const char* file : {"time_series.tsv", "segment.json", "layer.ckpt"}) {
+    EXPECT_EQ(util::read_text_file(continued->directory() / file),
+              util::read_text_file(resumed->directory() / file))
+        << file;
   }
 }
 

@@ -173,5 +173,79 @@ TEST(Plan, SegmentCountRoundsUpWithoutRoundingNoise) {
             6u);
 }
 
+// A velocity-step series: the small experiment's run continued from its state at 0.02 mm (the
+// end of its second segment) at two slower drives, with coarser snapshots.
+json continued_experiment() {
+  json d = testing::small_experiment();
+  d["base"]["continuation"] = {{"from_displacement", "0.02 mm"},
+                               {"shear", {{"displacement", "0.02 mm"}}},
+                               {"outputs", {{"snapshot_interval", "0.2 ms"}}}};
+  d["sweep"] = {{"continuation.shear.velocity", {"3 mm/s", "1.5 mm/s"}}};
+  return d;
+}
+
+const Stage& placed(const Plan& plan, std::size_t run, const std::string& role) {
+  for (const auto& s : plan.stages()) {
+    for (const auto& p : s.placements) {
+      if (p.run == run && p.role == role) return s;
+    }
+  }
+  throw std::runtime_error("no stage " + role + " of run " + std::to_string(run));
+}
+
+TEST(Plan, AContinuedRunSharesItsSourcesStagesUpToItsState) {
+  const Plan source = build_plan(
+      experiment::parse_experiment(testing::small_experiment().dump(), "source.json"), "v1");
+  const Plan continued =
+      build_plan(experiment::parse_experiment(continued_experiment().dump(), "steps.json"), "v1");
+  for (std::size_t run : {0u, 1u}) {
+    EXPECT_EQ(placed(continued, run, "pack").key, placed(source, 0, "pack").key);
+    EXPECT_EQ(placed(continued, run, "consolidate").key, placed(source, 0, "consolidate").key);
+    for (int k : {0, 1}) {
+      EXPECT_EQ(placed(continued, run, "source/shear/" + std::to_string(k)).key,
+                placed(source, 0, "shear/" + std::to_string(k)).key);
+    }
+    // Its own segments continue the numbering, at its velocity and outputs, from segment 1.
+    const Stage& first = placed(continued, run, "shear/2");
+    EXPECT_EQ(first.inputs, std::vector<std::string>{placed(source, 0, "shear/1").key});
+    EXPECT_EQ(first.params["segment"], 2);
+    EXPECT_EQ(first.params["shear"]["velocity"], run == 0 ? 3e-3 : 1.5e-3);
+    EXPECT_EQ(first.params["outputs"]["snapshot_interval"], 2e-4);
+    EXPECT_EQ(first.params["shear"]["segment_displacement"], 1e-5);  // the source's
+    EXPECT_FALSE(first.params.contains("plates"));
+    EXPECT_EQ(placed(continued, run, "shear/3").inputs, std::vector<std::string>{first.key});
+    EXPECT_THROW(placed(continued, run, "shear/4"), std::runtime_error);
+    EXPECT_THROW(placed(continued, run, "analyze/1"), std::runtime_error);
+    // Its events read its own segments and their analyses only.
+    const Stage& events = placed(continued, run, "events");
+    ASSERT_EQ(events.inputs.size(), 4u);
+    EXPECT_EQ(events.inputs[0], first.key);
+    EXPECT_EQ(events.params["outputs"]["snapshot_interval"], 2e-4);
+  }
+  // pack, consolidate and two segments serve both continuations: 4 + 2 x (2 shear, 2 analyze,
+  // events) + report.
+  EXPECT_EQ(continued.size(), 4u + 2u * 5u + 1u);
+  const auto runs = experiment::parse_experiment(continued_experiment().dump(), "s").runs;
+  EXPECT_EQ(runs[0].shear_velocity, 3e-3);
+}
+
+TEST(Plan, AChangeBeforeTheStateReachesTheContinuationAndOneAfterItDoesNot) {
+  const json d = continued_experiment();
+  const Plan plan = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");
+  json earlier = d;
+  earlier["base"]["shear"]["velocity"] = "5 mm/s";  // the source's drive
+  const Plan changed_source = build_plan(experiment::parse_experiment(earlier.dump(), "b"), "v1");
+  EXPECT_EQ(placed(changed_source, 0, "consolidate").key, placed(plan, 0, "consolidate").key);
+  for (const char* role : {"source/shear/0", "shear/2", "shear/3", "analyze/3", "events"}) {
+    EXPECT_NE(placed(changed_source, 0, role).key, placed(plan, 0, role).key) << role;
+  }
+  json later = d;
+  later["base"]["continuation"]["plates"] = {{"mass", "1e-5 kg"}};
+  const Plan heavier = build_plan(experiment::parse_experiment(later.dump(), "c"), "v1");
+  EXPECT_EQ(placed(heavier, 0, "source/shear/1").key, placed(plan, 0, "source/shear/1").key);
+  EXPECT_NE(placed(heavier, 0, "shear/2").key, placed(plan, 0, "shear/2").key);
+  EXPECT_EQ(placed(heavier, 0, "shear/2").params["plates"]["mass"], 1e-5);
+  EXPECT_FALSE(placed(heavier, 0, "shear/3").params.contains("plates"));  // the checkpoint has it
+}
 }  // namespace
 }  // namespace gsx::dag

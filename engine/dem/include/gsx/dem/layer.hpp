@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "gsx/dem/layer_params.hpp"
 #include "gsx/dem/layer_sample.hpp"
@@ -64,6 +65,13 @@ class ShearedLayer {
                                   const LayerCallbacks& callbacks = {});
   // Starts shearing (from kConsolidated), zeroing the shear displacement.
   void start_shear(const ShearParams& params);
+  // A shearing layer goes on under other parameters from the next step: a velocity step, other
+  // sample and snapshot intervals, a top plate of another mass (kg; 0: its grains' summed mass,
+  // as LayerSpec::plate_mass). The shear displacement, the clock and the output schedule's
+  // origin (the shear's start) go on. A drive spring cannot be added, removed or restiffened, nor
+  // its driver's speed changed (the driver's position is the shear's velocity times its time);
+  // throws std::invalid_argument naming the field. Changing nothing changes no bit.
+  void change_shear(const ShearParams& params, std::optional<double> top_plate_mass = {});
   // Advances the current phase by `steps` steps (shearing: the main loop of a shear stage).
   void advance(std::uint64_t steps, const LayerCallbacks& callbacks = {});
   // Steps needed for a duration at this timestep (rounded to nearest, at least 1 if > 0).

@@ -1,0 +1,115 @@
+#include "experiment/continuation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "experiment/physics_checks.hpp"
+
+namespace gsx::experiment {
+namespace {
+
+using nlohmann::json;
+
+// Dotted paths of the leaves of `object`, under `prefix`.
+void leaf_paths(const json& object, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [key, value] : object.items()) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object()) {
+      leaf_paths(value, path, out);
+    } else {
+      out.push_back(path);
+    }
+  }
+}
+
+// The values a continuation sets, as dotted paths of the configuration ("shear.velocity").
+std::vector<std::string> continued_paths(const json& continuation) {
+  std::vector<std::string> paths;
+  for (const char* part : {"shear", "plates", "outputs"}) {
+    if (continuation.contains(part)) leaf_paths(continuation.at(part), part, paths);
+  }
+  return paths;
+}
+
+std::string where(const RunSpec& run, const std::string& dotted) {
+  const auto it = run.origins.find(dotted);
+  return it != run.origins.end() ? it->second : base_pointer(dotted);
+}
+
+// The source's segments that fit in from_displacement (a relative tolerance keeps 0.3 / 0.1 at 3).
+double segments_in(const json& config) {
+  return config.at("continuation").at("from_displacement").get<double>() /
+         config.at("shear").at("segment_displacement").get<double>();
+}
+
+}  // namespace
+
+bool is_continued(const json& config) {
+  return config.contains("continuation");
+}
+
+json source_configuration(const json& config) {
+  json source = config;
+  source.erase("continuation");
+  return source;
+}
+
+json sheared_configuration(const json& config) {
+  if (!is_continued(config)) return config;
+  const json& continuation = config.at("continuation");
+  json sheared = source_configuration(config);
+  for (const auto& path : continued_paths(continuation)) {
+    set_dotted(sheared, path, get_dotted(continuation, path));
+  }
+  return sheared;
+}
+
+std::size_t shared_segment_count(const json& config) {
+  return static_cast<std::size_t>(std::llround(segments_in(config)));
+}
+
+void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& warnings) {
+  const json& c = run.config;
+  if (!is_continued(c)) return;
+  const std::string in_run = run.label == "base" ? "" : fmt::format(" (run {})", run.label);
+  const double from = c.at("continuation").at("from_displacement").get<double>();
+  const double segment = c.at("shear").at("segment_displacement").get<double>();
+  const double source_end = c.at("shear").at("displacement").get<double>();
+  const double segments = segments_in(c);
+  if (std::llround(segments) < 1 || std::abs(segments - std::round(segments)) > 1e-9 * segments) {
+    errors.add(where(run, "continuation.from_displacement"),
+               fmt::format("{:g} m is not a whole number of the source's segments "
+                           "(shear.segment_displacement {:g} m): a continuation starts where a "
+                           "source segment ends, whose state is kept{}",
+                           from, segment, in_run));
+  }
+  if (from > source_end * (1 + 1e-12)) {
+    errors.add(where(run, "continuation.from_displacement"),
+               fmt::format("{:g} m is past the end of the source's shear (shear.displacement "
+                           "{:g} m){}",
+                           from, source_end, in_run));
+  }
+  const json& continuation = c.at("continuation");
+  if (c.at("shear").at("drive_stiffness").get<double>() > 0 &&
+      continuation.at("shear").contains("velocity") &&
+      continuation.at("shear").at("velocity") != c.at("shear").at("velocity")) {
+    errors.add(where(run, "continuation.shear.velocity"),
+               "cannot change under a drive spring (shear.drive_stiffness > 0): the driver's "
+               "position is the velocity times the shear's time, so it would jump" +
+                   in_run);
+  }
+  // The continued configuration is a configuration like any other; its problems are reported at
+  // the continuation's values where it set them.
+  RunSpec continued = run;
+  continued.config = sheared_configuration(c);
+  for (const auto& path : continued_paths(continuation)) {
+    continued.origins[path] = where(run, "continuation." + path);
+  }
+  continued.shear_velocity = continued.config.at("shear").at("velocity").get<double>();
+  check_run_physics(continued, errors, warnings);
+}
+
+}  // namespace gsx::experiment
