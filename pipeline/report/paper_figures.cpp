@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace gsx::report {
 
 std::vector<RunInfo> experiment_runs(store::Database& db, const std::string& experiment) {
@@ -18,6 +20,14 @@ std::vector<RunInfo> experiment_runs(store::Database& db, const std::string& exp
     runs.push_back({rows.column_int(0), rows.column_text(1), rows.column_text(2),
                     rows.column_text(3), rows.column_double(4), rows.column_double(5),
                     rows.column_double(6), rows.column_double(7), rows.column_double(8)});
+  }
+  // The samples I-IV of the paper are boxes of other shapes; a series that keeps the box (the
+  // drive velocities of a velocity-step series) has no samples for figs. 6 and 7.
+  const bool one_box = std::all_of(runs.begin(), runs.end(), [&](const RunInfo& r) {
+    return r.lx == runs.front().lx && r.ly == runs.front().ly && r.lz == runs.front().lz;
+  });
+  if (one_box) {
+    for (RunInfo& r : runs) r.sample.clear();
   }
   return runs;
 }
@@ -42,6 +52,7 @@ PaperFigures paper_figures(store::Database& db, const std::string& experiment,
   map_figures(db, experiment, runs, workdir, options, out);
   sample_figures(db, experiment, runs, options, out);
   claims_figures(db, experiment, runs, out);
+  drive_figures(db, experiment, out);
   return out;
 }
 

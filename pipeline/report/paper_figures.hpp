@@ -68,6 +68,8 @@ void sample_figures(store::Database& db, const std::string& experiment,
 // The claims statistics of each run: stacked profiles around slips and ROC curves.
 void claims_figures(store::Database& db, const std::string& experiment,
                     const std::vector<RunInfo>& runs, PaperFigures& out);
+// For an experiment whose runs differ in drive velocity: the claims statistics against I.
+void drive_figures(store::Database& db, const std::string& experiment, PaperFigures& out);
 // A run's name in titles, with the spring-slider departure said when it has one.
 std::string run_title(const RunInfo& run);
 

@@ -128,6 +128,69 @@ TEST_F(EngineRun, KillNineAtSeveralPointsThenResumeIsBitIdentical) {
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
 }
 
+// A velocity-step series continued from the tiny layer's state after its first segment
+// (experiment/continuation.hpp): in the source's workdir it runs none of the source's stages
+// again; its runs hold only their own shear, at their own velocities; the report draws the
+// statistics against the drive when it can; and killed at several points then resumed, it ends with
+// the rows of an uninterrupted run.
+TEST_F(EngineRun, AContinuedRunSharesItsSourcesStagesAndResumesBitIdentically) {
+  const fs::path steps = root_ / "steps.json";
+  std::ofstream(steps) << R"({
+    "name": "steps",
+    "base": {
+      "particles": {"count": 100},
+      "box": {"lx": "1 mm", "ly": "0.5 mm", "lz": "0.8 mm"},
+      "loading": {"confining_stress": "500 kPa"},
+      "consolidation": {"max_duration": "1 ms"},
+      "shear": {"velocity": "6 mm/s", "displacement": "0.006 mm", "segment_displacement": "0.003 mm"},
+      "outputs": {"sample_interval": "5 us", "snapshot_interval": "0.1 ms"},
+      "continuation": {"from_displacement": "0.003 mm", "shear": {"displacement": "0.003 mm"}}
+    },
+    "series": [{"label": "v3", "set": {"continuation.shear.velocity": "3 mm/s"}},
+               {"label": "v1.5", "set": {"continuation.shear.velocity": "1.5 mm/s"}}]
+  })";
+  const auto run_steps = [&](const fs::path& workdir) {
+    return run_process({kGsx, "run", steps.string(), "--workdir", workdir.string(), "--jobs", "2",
+                        "--progress", "log"});
+  };
+  const fs::path w = root_ / "w";
+  ASSERT_EQ(run(w).exit_code, 0);
+  const auto continued = run_steps(w);
+  ASSERT_EQ(continued.exit_code, 0) << continued.output;
+  const fs::path db = w / "gsx.sqlite";
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM stages WHERE attempts <> 1"), 0);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM run_stages a JOIN run_stages b USING (stage_key) "
+                       "WHERE a.role = 'source/shear/0' AND b.role = 'shear/0'"),
+            2);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM run_time_series WHERE experiment = 'steps' AND "
+                       "shear_displacement < 0.003e-3"),
+            0);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs WHERE shear_velocity IN (3e-3, 1.5e-3)"), 2);
+  const auto report = run_process({kGsx, "report", "-w", w.string(), "--experiment", "steps"});
+  EXPECT_EQ(report.exit_code, 0) << report.output;
+  // The tiny layer has no major slip: the figure against the drive says so (report_test draws it).
+  EXPECT_NE(report.output.find("not drawn: drive_steps: no run has a major slip scored"),
+            std::string::npos)
+      << report.output;
+
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run_steps(reference).exit_code, 0);
+  const fs::path killed = root_ / "killed";
+  for (int delay_ms : {700, 1500, 2500}) {
+    const pid_t pid = start_process({kGsx, "run", steps.string(), "--workdir", killed.string(),
+                                     "--jobs", "2", "--progress", "log"},
+                                    root_ / "kill.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    wait_process(pid);
+  }
+  const auto last = run_steps(killed);
+  ASSERT_EQ(last.exit_code, 0) << last.output;
+  EXPECT_EQ(dump_results(killed / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
+}
+
 TEST_F(EngineRun, SigtermCheckpointsTheShearAndResumesBitIdentically) {
   const fs::path reference = root_ / "reference";
   ASSERT_EQ(run(reference).exit_code, 0);

@@ -208,5 +208,32 @@ TEST_F(Report, NamesTheRunWhoseDataIsMissingAndDrawsTheOthers) {
   EXPECT_TRUE(names.contains("fig2ab_III"));
 }
 
+// Runs that differ in drive velocity (a velocity-step series) get the claims statistics against
+// their inertial number; runs at one velocity do not.
+TEST_F(Report, DrawsTheStatisticsAgainstTheDriveOnlyWhenTheRunsDifferInVelocity) {
+  {
+    auto store = store::ResultsStore::open_for_writing(root / "gsx.sqlite");
+    for (int r = 1; r <= 4; ++r) {
+      store.database().execute(fmt::format(
+          "INSERT INTO epoch_statistics (stage_key, event_class, signal, events, scored, "
+          "positive, fraction, fraction_lo, fraction_hi, null_scored, null_positive, "
+          "null_fraction) VALUES ('events{}', 'major', 'b_mean', 5, 5, {}, {}, 0.2, 0.9, 20, 4, "
+          "0.2)",
+          r, r, 0.2 * r));
+    }
+  }
+  const ReportResult same = report();
+  EXPECT_FALSE(drawn(same).contains("drive_synthetic"));
+  EXPECT_TRUE(std::any_of(same.not_applicable.begin(), same.not_applicable.end(),
+                          [](const auto& p) { return p.figure == "drive_synthetic"; }));
+  {
+    auto store = store::ResultsStore::open_for_writing(root / "gsx.sqlite");
+    store.database().execute("UPDATE runs SET shear_velocity = 0.01 / run_id");
+  }
+  const ReportResult steps = report();
+  for (const auto& p : steps.missing) ADD_FAILURE() << p.figure << ": " << p.message;
+  EXPECT_TRUE(drawn(steps).contains("drive_synthetic"));
+}
+
 }  // namespace
 }  // namespace gsx::report
