@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <deque>
 #include <fstream>
 
 #include "dag/plan_format.hpp"
+#include "exec/snapshot_pruning.hpp"
 #include "exec/worker.hpp"
 #include "stages/manifest.hpp"
 #include "stages/stage_context.hpp"
@@ -135,6 +137,49 @@ void Orchestrator::reconcile() {
     if (record.status != StageStatus::pending) store_.mark_status(stage.key, StageStatus::pending);
   }
   for (const std::size_t i : unreadable) skip_dependants(i);
+  for (std::size_t i = 0; i < plan_.size(); ++i) {
+    if (plan_.stage(i).kind != dag::StageKind::shear || slots_[i].state != StageStatus::done) {
+      continue;
+    }
+    if (!recompute_if_pruned_and_needed(i)) prune_if_consumed(i);
+  }
+}
+
+bool Orchestrator::recompute_if_pruned_and_needed(std::size_t shear) {
+  const auto dependents = plan_.dependents(shear);
+  const auto needing = std::find_if(dependents.begin(), dependents.end(), [&](std::size_t d) {
+    return plan_.stage(d).kind == dag::StageKind::analyze && slots_[d].state != StageStatus::done;
+  });
+  if (needing == dependents.end()) return false;
+  const auto dir = stage_dir(shear);
+  const auto manifest = stages::read_manifest(dir);
+  if (!manifest || !has_pruned_artifacts(*manifest)) return false;
+  spdlog::info("{}: its snapshots were pruned and {} needs them; recomputing it", stage_name(shear),
+               stage_name(*needing));
+  std::filesystem::remove(dir / stages::kManifestFile);
+  slots_[shear].state = StageStatus::pending;
+  store_.mark_status(plan_.stage(shear).key, StageStatus::pending);
+  ++recomputed_;
+  return true;
+}
+
+void Orchestrator::prune_if_consumed(std::size_t shear) {
+  if (!experiment_.prune_snapshots || slots_[shear].state != StageStatus::done) return;
+  for (std::size_t d : plan_.dependents(shear)) {
+    if (plan_.stage(d).kind == dag::StageKind::analyze && slots_[d].state != StageStatus::done) {
+      return;
+    }
+  }
+  try {
+    const std::uint64_t freed = prune_snapshots(stage_dir(shear));
+    if (freed > 0) {
+      spdlog::info("pruned the snapshots of {}: {:.1f} MB", stage_name(shear),
+                   1e-6 * static_cast<double>(freed));
+    }
+  } catch (const std::exception& e) {
+    // Pruning only saves space: a manifest that cannot be rewritten leaves the files in place.
+    spdlog::warn("could not prune the snapshots of {}: {}", stage_name(shear), e.what());
+  }
 }
 
 bool Orchestrator::ingest(std::size_t index, const stages::Manifest& manifest) {
@@ -246,6 +291,9 @@ void Orchestrator::finish(const StageEnd& end, bool stopping) {
     if (end.peak_memory_bytes) manifest->worker.peak_memory_bytes = *end.peak_memory_bytes;
     if (ingest(i, *manifest)) {
       slot.state = StageStatus::done;
+      if (stage.kind == dag::StageKind::analyze) {
+        for (std::size_t input : plan_.input_indices(i)) prune_if_consumed(input);
+      }
     } else {
       skip_dependants(i);
     }

@@ -102,6 +102,12 @@ class Orchestrator {
   bool ingest(std::size_t index, const stages::Manifest& manifest);
   void fail(std::size_t index, int exit_code, const std::string& reason);
   void skip_dependants(std::size_t failed);
+  // With execution.prune_snapshots: prunes a done shear stage's snapshots once every analyze
+  // stage of the plan reading them is done (exec/snapshot_pruning.hpp).
+  void prune_if_consumed(std::size_t shear);
+  // A done shear stage whose snapshots were pruned goes back to pending when an analyze stage
+  // reading it is pending; true if it did.
+  bool recompute_if_pruned_and_needed(std::size_t shear);
   std::optional<std::int64_t> seed_of(std::size_t index) const;
 
   const experiment::Experiment& experiment_;

@@ -228,6 +228,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source) 
   experiment.warnings = warnings.items();
   experiment.shear_threads = canonical.at("execution").at("shear_threads").get<int>();
   experiment.analyze_threads = canonical.at("execution").at("analyze_threads").get<int>();
+  experiment.prune_snapshots = canonical.at("execution").at("prune_snapshots").get<bool>();
   experiment.executor = canonical.at("execution").at("executor").get<std::string>();
   experiment.slurm = slurm_settings(canonical.at("execution").at("slurm"));
   experiment.hash = util::sha256_hex(canonical.dump());

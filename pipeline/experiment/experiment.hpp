@@ -45,6 +45,7 @@ struct Experiment {
   std::string hash;          // SHA-256 of canonical.dump()
   int shear_threads = 1;
   int analyze_threads = 1;
+  bool prune_snapshots = false;    // execution.prune_snapshots (exec/snapshot_pruning.hpp)
   std::string executor = "local";  // execution.executor: local or slurm
   SlurmSettings slurm;
   std::vector<RunSpec> runs;

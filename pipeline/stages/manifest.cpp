@@ -12,7 +12,9 @@ using nlohmann::json;
 void write_manifest(const std::filesystem::path& stage_dir, const Manifest& manifest) {
   json artifacts = json::array();
   for (const auto& a : manifest.artifacts) {
-    artifacts.push_back({{"path", a.path}, {"sha256", a.sha256}, {"bytes", a.bytes}});
+    json artifact{{"path", a.path}, {"sha256", a.sha256}, {"bytes", a.bytes}};
+    if (a.pruned) artifact["pruned"] = true;
+    artifacts.push_back(std::move(artifact));
   }
   const json document{{"stage_key", manifest.stage_key},
                       {"kind", manifest.kind},
@@ -40,7 +42,7 @@ std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir) {
     for (const auto& a : document.at("artifacts")) {
       manifest.artifacts.push_back({a.at("path").get<std::string>(),
                                     a.at("sha256").get<std::string>(),
-                                    a.at("bytes").get<std::uint64_t>()});
+                                    a.at("bytes").get<std::uint64_t>(), a.value("pruned", false)});
     }
     manifest.tables = document.at("tables").get<std::map<std::string, std::string>>();
     WorkerReport& w = manifest.worker;
@@ -62,6 +64,7 @@ std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_di
                                            const Manifest& manifest) {
   std::vector<std::string> damaged;
   for (const auto& artifact : manifest.artifacts) {
+    if (artifact.pruned) continue;
     const auto path = stage_dir / artifact.path;
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error) ||

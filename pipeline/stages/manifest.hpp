@@ -15,6 +15,9 @@ struct Artifact {
   std::string path;  // relative to the stage directory
   std::string sha256;
   std::uint64_t bytes = 0;
+  // Deleted once every stage reading it was done (execution.prune_snapshots,
+  // exec/snapshot_pruning.hpp); its hash and size are kept for the provenance.
+  bool pruned = false;
 };
 
 // The worker's account of the attempt that produced the artifacts, for the provenance table.
@@ -44,6 +47,7 @@ void write_manifest(const std::filesystem::path& stage_dir, const Manifest& mani
 // std::nullopt when there is no manifest; throws std::runtime_error on a malformed one.
 std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir);
 // Artifacts missing or whose bytes no longer match their SHA-256; empty when all are intact.
+// Pruned artifacts are not looked for.
 std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
                                            const Manifest& manifest);
 

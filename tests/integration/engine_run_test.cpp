@@ -191,6 +191,47 @@ TEST_F(EngineRun, AContinuedRunSharesItsSourcesStagesAndResumesBitIdentically) {
   EXPECT_EQ(dump_results(killed / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
 }
 
+// execution.prune_snapshots: the snapshots of every analysed segment are deleted (their hashes
+// stay in the manifest), a second gsx run finds every stage done, and an analysis asked for
+// again recomputes its segment first, to the rows of a run that kept its snapshots.
+TEST_F(EngineRun, PrunedSnapshotsAreRecomputedWhenAnAnalysisNeedsThem) {
+  const fs::path reference = root_ / "reference";
+  ASSERT_EQ(run(reference).exit_code, 0);
+  std::string text;
+  {
+    std::ifstream in(experiment_);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const fs::path pruning = root_ / "pruning.json";
+  std::ofstream(pruning) << text.substr(0, text.rfind('}')) +
+                                R"(, "execution": {"prune_snapshots": true}})";
+  const auto run_pruning = [&](const fs::path& workdir, std::vector<std::string> more = {}) {
+    std::vector<std::string> argv{
+        kGsx, "run", pruning.string(), "--workdir", workdir.string(), "--progress", "log"};
+    argv.insert(argv.end(), more.begin(), more.end());
+    return run_process(argv);
+  };
+  const fs::path w = root_ / "w";
+  const auto first = run_pruning(w);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("pruned the snapshots of shear/0 of base"), std::string::npos)
+      << first.output;
+  std::size_t left = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(w / "stages")) {
+    left += entry.path().parent_path().filename() == "snapshots" && entry.is_regular_file();
+  }
+  EXPECT_EQ(left, 0u);
+  const auto again = run_pruning(w);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("recomputing"), std::string::npos) << again.output;
+  const auto rerun = run_pruning(w, {"--rerun", "analyze/0 of base"});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_NE(rerun.output.find("its snapshots were pruned and analyze/0 of base needs them"),
+            std::string::npos)
+      << rerun.output;
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
+}
+
 TEST_F(EngineRun, SigtermCheckpointsTheShearAndResumesBitIdentically) {
   const fs::path reference = root_ / "reference";
   ASSERT_EQ(run(reference).exit_code, 0);
