@@ -129,11 +129,15 @@ Plan build_plan(const experiment::Experiment& experiment, const std::string& phy
       const std::size_t segments = shear_segment_count(own);
       for (std::size_t k = first_own; k < first_own + segments; ++k) {
         json segment = segment_parameters(params, k);
-        // The continuation's first segment sets the new top plate mass; the checkpoint keeps it.
+        // The continuation's first segment sets the new top plate mass (the checkpoint keeps it)
+        // and perturbs the gouge.
         const json plates =
             first_own > 0 ? c.at("continuation").value("plates", json::object()) : json::object();
         if (k == first_own && plates.contains("mass")) {
           segment["plates"]["mass"] = plates.at("mass");
+        }
+        if (k == first_own && first_own > 0 && c.at("continuation").contains("perturbation")) {
+          segment["perturbation"] = c.at("continuation").at("perturbation");
         }
         previous = make(StageKind::shear, std::move(segment), {previous}, dem_threads, r,
                         "shear/" + std::to_string(k));

@@ -101,6 +101,16 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
                "position is the velocity times the shear's time, so it would jump" +
                    in_run);
   }
+  if (continuation.contains("perturbation")) {
+    const double amplitude = continuation.at("perturbation").at("amplitude").get<double>();
+    const double d_min = c.at("particles").at("diameter_min").get<double>();
+    if (!(amplitude < 0.005 * d_min)) {
+      errors.add(where(run, "continuation.perturbation.amplitude"),
+                 fmt::format("{:g} m is not below 0.01 of the smallest grain radius ({:g} m): a "
+                             "perturbation, not a rearrangement{}",
+                             amplitude, 0.005 * d_min, in_run));
+    }
+  }
   // The continued configuration is a configuration like any other; its problems are reported at
   // the continuation's values where it set them.
   RunSpec continued = run;

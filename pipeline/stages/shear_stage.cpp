@@ -2,7 +2,8 @@
 // Segment 0 starts shearing the consolidated layer; segment k > 0 continues from segment k-1's
 // final state (its layer and where its slip detection stopped), under its own drive and outputs:
 // the same as segment k-1's, except at the first segment of a continued run
-// (experiment/continuation.hpp), which changes them and may carry a new top plate mass. The driver
+// (experiment/continuation.hpp), which changes them and may carry a new top plate mass and a
+// perturbation of the gouge. The driver
 // saves a resume point every minute and when asked to stop; a rerun continues from it, and the
 // engine's bit-identical restart makes the finished segment the same as an uninterrupted one.
 #include <fmt/format.h>
@@ -45,6 +46,10 @@ void run_shear_stage(StageContext& context) {
       std::optional<double> plate_mass;
       if (p.contains("plates")) plate_mass = p.at("plates").at("mass").get<double>();
       layer.change_shear(layer::shear(p), plate_mass);
+      if (p.contains("perturbation")) {
+        layer.perturb_gouge(p.at("perturbation").at("amplitude").get<double>(),
+                            p.at("perturbation").at("seed").get<std::uint64_t>());
+      }
     }
     const double duration = p.at("shear").at("segment_displacement").get<double>() /
                             p.at("shear").at("velocity").get<double>();

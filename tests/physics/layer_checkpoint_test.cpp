@@ -173,6 +173,43 @@ TEST(LayerChangeShear, AVelocityStepMovesThePlateAtTheNewSpeedAndNoChangeChanges
   EXPECT_THROW(sprung.change_shear(spring), std::invalid_argument);
 }
 
+// perturb_gouge, the twins of a continued run: the gouge moves by at most the amplitude, the
+// plates not at all, and a seed gives the same perturbation every time.
+TEST(LayerPerturbation, MovesTheGougeByAtMostItsAmplitudeTheSameForASeed) {
+  ShearedLayer layer = ShearedLayer::pack(small_layer(), 1);
+  layer.consolidate(LayerLoad{}, quick_consolidation());
+  ShearParams shear;
+  shear.velocity = 0.05;
+  layer.start_shear(shear);
+  layer.advance(200);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("gsx_layer_perturb_" + std::to_string(::getpid()) + ".ckpt");
+  layer.save(path);
+  ShearedLayer a = ShearedLayer::load(path, 1);
+  ShearedLayer b = ShearedLayer::load(path, 1);
+  ShearedLayer c = ShearedLayer::load(path, 1);
+  std::filesystem::remove(path);
+  a.perturb_gouge(1e-12, 7);
+  b.perturb_gouge(1e-12, 7);
+  c.perturb_gouge(1e-12, 8);
+  EXPECT_TRUE(same_bits(a.world().particles().position, b.world().particles().position));
+  EXPECT_FALSE(same_bits(a.world().particles().position, c.world().particles().position));
+  const auto& before = layer.world().particles().position;
+  const auto& after = a.world().particles().position;
+  double largest = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const double moved = (after[i] - before[i]).cwiseAbs().maxCoeff();
+    if (i < layer.spec().grain_count) {
+      largest = std::max(largest, moved);
+    } else {
+      EXPECT_EQ(moved, 0.0) << "plate grain " << i;
+    }
+  }
+  EXPECT_GT(largest, 0.5e-12);
+  EXPECT_LE(largest, 1.0001e-12);
+  EXPECT_THROW(a.perturb_gouge(1e-6, 1), std::invalid_argument);
+}
+
 TEST(LayerCheckpointFile, CorruptCheckpointIsRefused) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("gsx_layer_corrupt_" + std::to_string(::getpid()) + ".ckpt");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gsx/dem/packing_random.hpp"
 #include "layer_state.hpp"
 
 namespace gsx::dem {
@@ -220,6 +221,21 @@ void ShearedLayer::change_shear(const ShearParams& params, std::optional<double>
   }
   if (params.velocity != s.shear.velocity) detail::begin_drive(top, params);
   s.shear = params;
+}
+
+void ShearedLayer::perturb_gouge(double amplitude, std::uint64_t seed) {
+  detail::LayerState& s = *state_;
+  detail::require(std::isfinite(amplitude) && amplitude >= 0 && amplitude < 0.005 * s.spec.d_min,
+                  "perturbation.amplitude",
+                  "must be >= 0 and below 0.01 of the smallest grain radius (a perturbation, not a "
+                  "rearrangement)");
+  PackingRandom random(seed);
+  Particles& p = s.world->mutable_particles();
+  for (std::size_t i = 0; i < s.spec.grain_count; ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      p.position[i][axis] += random.uniform(-amplitude, amplitude);
+    }
+  }
 }
 
 void ShearedLayer::advance(std::uint64_t steps, const LayerCallbacks& callbacks) {

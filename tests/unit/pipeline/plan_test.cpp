@@ -246,6 +246,16 @@ TEST(Plan, AChangeBeforeTheStateReachesTheContinuationAndOneAfterItDoesNot) {
   EXPECT_NE(placed(heavier, 0, "shear/2").key, placed(plan, 0, "shear/2").key);
   EXPECT_EQ(placed(heavier, 0, "shear/2").params["plates"]["mass"], 1e-5);
   EXPECT_FALSE(placed(heavier, 0, "shear/3").params.contains("plates"));  // the checkpoint has it
+  // Twins perturbed with two seeds: the same source, other continuations.
+  json twin = d;
+  twin["base"]["continuation"]["perturbation"] = {{"amplitude", "1e-12 m"}, {"seed", 1}};
+  const Plan one = build_plan(experiment::parse_experiment(twin.dump(), "d"), "v1");
+  twin["base"]["continuation"]["perturbation"]["seed"] = 2;
+  const Plan two = build_plan(experiment::parse_experiment(twin.dump(), "e"), "v1");
+  EXPECT_EQ(placed(one, 0, "shear/2").params["perturbation"]["amplitude"], 1e-12);
+  EXPECT_FALSE(placed(one, 0, "shear/3").params.contains("perturbation"));
+  EXPECT_EQ(placed(one, 0, "source/shear/1").key, placed(two, 0, "source/shear/1").key);
+  EXPECT_NE(placed(one, 0, "shear/2").key, placed(two, 0, "shear/2").key);
 }
 }  // namespace
 }  // namespace gsx::dag

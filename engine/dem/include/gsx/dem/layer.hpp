@@ -72,6 +72,11 @@ class ShearedLayer {
   // its driver's speed changed (the driver's position is the shear's velocity times its time);
   // throws std::invalid_argument naming the field. Changing nothing changes no bit.
   void change_shear(const ShearParams& params, std::optional<double> top_plate_mass = {});
+  // Moves every gouge grain by a displacement uniform in [-amplitude, amplitude) on each axis
+  // (PackingRandom(seed), grain by grain), between steps; velocities and contact histories stay.
+  // Twin runs of one layer so perturbed (1e-12 m) measure how far a chaotic shear spreads from
+  // itself. Throws std::invalid_argument unless 0 <= amplitude < 0.01 of the smallest radius.
+  void perturb_gouge(double amplitude, std::uint64_t seed);
   // Advances the current phase by `steps` steps (shearing: the main loop of a shear stage).
   void advance(std::uint64_t steps, const LayerCallbacks& callbacks = {});
   // Steps needed for a duration at this timestep (rounded to nearest, at least 1 if > 0).
