@@ -1,6 +1,7 @@
 // `gsx export liggghts -w W [--run LABEL] --out DIR [--displacement D]`: a run's consolidated
-// layer as a LIGGGHTS data file and input script (liggghts/layer_export.hpp), so that LIGGGHTS
-// can shear the same layer; DIR gets layer.data and layer.in.
+// layer, or a continued run's state where it starts (its source's segment; a steady state), as
+// a LIGGGHTS data file and input script (liggghts/layer_export.hpp), so that LIGGGHTS can shear
+// the same layer as the run does; DIR gets layer.data and layer.in.
 #include <fmt/format.h>
 
 #include <gsx/dem/layer.hpp>
@@ -9,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "exec/workdir.hpp"
+#include "experiment/continuation.hpp"
 #include "layer/layer_config.hpp"
 #include "liggghts/layer_export.hpp"
 #include "store/results_store.hpp"
@@ -27,44 +29,55 @@ struct ExportArguments {
 void export_liggghts(const ExportArguments& args) {
   const exec::Workdir workdir{args.workdir};
   std::string label;
-  std::string config_text;
+  nlohmann::json config;
   std::string stage_key;
+  std::string role;
   {
     auto store =
         store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir));
     // The run's newest version (the experiment run last that has it).
     auto s = store.database().prepare(
-        "SELECT r.run_label, r.config_json, rs.stage_key FROM runs r "
+        "SELECT r.run_id, r.run_label, r.config_json FROM runs r "
         "JOIN experiments e ON e.experiment_id = r.experiment_id "
-        "JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role = 'consolidate' "
         "WHERE ?1 = '' OR r.run_label = ?1 ORDER BY e.last_run_at DESC, r.run_id LIMIT 1");
     s.bind(1, args.run);
     if (!s.step()) {
       throw UserError(args.run.empty() ? "no run recorded in " + args.workdir
                                        : "no run \"" + args.run + "\" in " + args.workdir);
     }
-    label = s.column_text(0);
-    config_text = s.column_text(1);
-    stage_key = s.column_text(2);
+    const std::int64_t run_id = s.column_int(0);
+    label = s.column_text(1);
+    config = nlohmann::json::parse(s.column_text(2));
+    // A continued run starts from its source's segment before its own first one.
+    role = experiment::is_continued(config)
+               ? fmt::format("source/shear/{}", experiment::shared_segment_count(config) - 1)
+               : "consolidate";
+    auto stage = store.database().prepare(
+        "SELECT stage_key FROM run_stages WHERE run_id = ?1 AND role = ?2");
+    stage.bind(1, run_id).bind(2, role);
+    if (!stage.step()) throw UserError(fmt::format("run {} has no {} stage", label, role));
+    stage_key = stage.column_text(0);
   }
   const auto checkpoint = workdir.stages() / stage_key / "layer.ckpt";
   if (!std::filesystem::exists(checkpoint)) {
     throw UserError(
-        fmt::format("run {}: its consolidation has not finished ({} is missing); "
+        fmt::format("run {}: its {} stage has not finished ({} is missing); "
                     "gsx run first",
-                    label, checkpoint.string()));
+                    label, role, checkpoint.string()));
   }
-  const nlohmann::json config = nlohmann::json::parse(config_text);
   const dem::ShearedLayer layer = dem::ShearedLayer::load(checkpoint, 1);
-  const layer::LayerConfig c = layer::layer_config(config);
+  // What the run shears at from there: a continued run's continuation.
+  const nlohmann::json sheared = experiment::sheared_configuration(config);
+  const layer::LayerConfig c = layer::layer_config(sheared);
   const double displacement = args.displacement > 0 ? args.displacement : c.displacement;
   liggghts::LayerExportOptions options;
   options.shear_velocity = c.shear.velocity;
   options.snapshot_interval = c.shear.snapshot_interval;
   options.sample_interval = c.shear.sample_interval;
   options.steps = layer.steps_for(displacement / c.shear.velocity);
-  options.provenance = fmt::format("run {} of {} (consolidate stage {})", label, args.workdir,
-                                   stage_key.substr(0, 12));
+  if (c.spec.plate_mass > 0) options.plate_mass = c.spec.plate_mass;
+  options.provenance =
+      fmt::format("run {} of {} ({} stage {})", label, args.workdir, role, stage_key.substr(0, 12));
   const liggghts::LayerExport files = liggghts::export_layer(layer, options);
   const std::filesystem::path out(args.out);
   std::filesystem::create_directories(out);
@@ -82,8 +95,8 @@ void add_export_command(CLI::App& app, int& exit_code) {
   command->require_subcommand(1);
   auto* liggghts = command->add_subcommand(
       "liggghts",
-      "A run's consolidated layer as a LIGGGHTS data file and input script (layer.data, layer.in) "
-      "that shear it as gsx does");
+      "A run's consolidated layer, or a continued run's starting state, as a LIGGGHTS data file "
+      "and input script (layer.data, layer.in) that shear it as gsx does");
   auto args = std::make_shared<ExportArguments>();
   liggghts->add_option("--workdir,-w", args->workdir, "Workdir")->capture_default_str();
   liggghts->add_option("--run", args->run,

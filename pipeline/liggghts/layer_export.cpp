@@ -35,7 +35,7 @@ LayerExport export_layer(const dem::ShearedLayer& layer, const LayerExportOption
   const dem::Particles& p = world.particles();
   const dem::LayerSpec& spec = layer.spec();
   if (world.bodies().size() != 2) throw std::logic_error("a layer has two plates");
-  const double plate_mass = world.bodies()[1].mass;
+  const double plate_mass = options.plate_mass.value_or(world.bodies()[1].mass);
   std::size_t top_grains = 0;
   double y_low = 0;
   double y_high = 0;
@@ -53,8 +53,8 @@ LayerExport export_layer(const dem::ShearedLayer& layer, const LayerExportOption
       "LIGGGHTS data file written by gsx export liggghts: {}\n\n{} atoms\n4 atom types\n\n"
       "0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms\n\n",
       options.provenance, p.size(), spec.length_x, y_low, y_high, spec.depth_z);
-  // atom_style granular: id type diameter density x y z. The top plate's grains get one mass
-  // each (the plate's over their number), so that the same force per grain moves them as one.
+  // atom_style granular: id type diameter density x y z. The top plate's grains share its mass
+  // equally: fix rigid sums them into the body's mass.
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int type = atom_type(p.body[i]);
     const double volume = 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
@@ -67,6 +67,8 @@ LayerExport export_layer(const dem::ShearedLayer& layer, const LayerExportOption
   out.data += "\nVelocities\n\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int type = atom_type(p.body[i]);
+    // The plate's grains all at the plate's velocity: fix rigid takes the body's from them (no
+    // spin: the same velocity everywhere has no angular momentum about the centre of mass).
     const dem::Vec3 v = type == kTop      ? dem::Vec3(options.shear_velocity, p.velocity[i].y(), 0)
                         : type == kBottom ? dem::Vec3::Zero()
                                           : p.velocity[i];
@@ -84,10 +86,18 @@ LayerExport export_layer(const dem::ShearedLayer& layer, const LayerExportOption
       R"(# LIGGGHTS 3.8 input written by gsx export liggghts: {provenance}
 # The layer as gsx shears it: Hertz-Mindlin with history (the paper's eqs. 3-8, LIGGGHTS' model
 # hertz tangential history), types 1 gouge, 2 bottom plate grains (frozen), 3 top plate grains
-# (one rigid plate: x at the shear velocity, y free under the load {load:.17g} N with the plate's
-# mass {plate_mass:.17g} kg, z held), 4 the frictionless z walls. Departures from gsx: LIGGGHTS
-# gives a contact with a top plate grain that grain's mass in m* (gsx: the grain's alone, the
-# plate being rigid); the plate does not rotate in either.
+# (one rigid body, fix rigid: x at the shear velocity, y free under the load {load:.17g} N with the
+# plate's mass {plate_mass:.17g} kg, z held, no rotation), 4 the frictionless z walls.
+# Departures from gsx:
+# - m* of a contact with a top plate grain: LIGGGHTS takes the body's mass (M m / (M + m) with the
+#   gouge grain's m; pair_gran_base.h), gsx the gouge grain's m (a rigid plate as infinitely
+#   heavy); for a plate of a few hundred grain masses they differ by well under 1%. Across the
+#   periodic boundary LIGGGHTS 3.8 gives ghost plate atoms their own grain's mass instead (it
+#   sends the body's mass as an integer number of kg, pair_gran.cpp), so those contacts are
+#   damped as between two grains. Frozen bottom grains are infinitely heavy in both.
+# - A shearing layer's contacts start here with no tangential displacement: its contact history
+#   (the tangential springs of eq. 6) is not in a data file, so the first contact-lifetime of
+#   the run carries less friction than gsx's continuation does.
 # Run: liggghts -in layer.in   (reads layer.data; writes atoms.dump, contacts.dump, thermo lines
 # "step time fx fy" with the gouge's force on the top plate: sigma = fy / A, tau = -fx / A,
 # A = {area:.17g} m^2)
@@ -123,19 +133,19 @@ fix zhi all wall/gran model hertz tangential history primitive type 4 zplane {lz
 
 fix integrate gouge nve/sphere
 fix frozen bottom freeze
-# The top plate: every grain gets the plate's mean force plus its share of the load (equal
-# masses: they move as one in y), then x and z are held (the data file gives vx = the shear
-# velocity). f_load and f_hold are the plate's force from the gouge before they act.
-fix plate top nve
-fix load top aveforce NULL {load_per_grain:.17g} NULL
-fix hold top setforce 0.0 NULL 0.0
+# The top plate: the load, its share on each grain (f_load is the plate's force from the gouge
+# before it is added), then one rigid body that keeps its x velocity, moves freely in y and
+# neither moves in z nor turns. addforce is defined first so that the body's first half-step
+# has the load.
+fix load top addforce 0.0 {load_per_grain:.17g} 0.0
+fix plate top rigid single force * off on off torque * off off off
 
 compute contacts all pair/gran/local id force delta
 dump atoms all custom {snapshot_every} atoms.dump id type x y z radius vx vy vz
 dump_modify atoms format "%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g"
 dump contacts all local {snapshot_every} contacts.dump c_contacts[1] c_contacts[2] c_contacts[3] c_contacts[4] c_contacts[5] c_contacts[6] c_contacts[7]
 dump_modify contacts format "%.17g %.17g %.17g %.17g %.17g %.17g %.17g"
-thermo_style custom step time f_hold[1] f_load[2]
+thermo_style custom step time f_load[1] f_load[2]
 thermo_modify format float %.17g norm no
 thermo {sample_every}
 run {steps}
