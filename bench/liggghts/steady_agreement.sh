@@ -27,15 +27,14 @@ fi
   --liggghts-input "$lig/layer.in" --gouge-types 1 --material 35e9,0.25,2900 \
   --normal-stress "500 kPa" --name liggghts_steady_scaled_liggghts --label liggghts \
   -w "$workdir" --progress log
-# Steps since each run's shear start: gsx's rows every 200 steps (4 us), its snapshots every
-# 1000 (20 us); LIGGGHTS' rows are its dumps, every 1000 steps of its own run.
+# gsx's rows every 4 us, LIGGGHTS' at its dumps every 20 us: both on the 20-us grid of times.
 "$gsx" query -w "$workdir" "
   SELECT run_label, count(*) AS samples, avg(normal_stress) AS sigma_mean,
          avg(mu) AS mu_mean, sqrt(avg(mu * mu) - avg(mu) * avg(mu)) AS mu_sd,
          avg(thickness) AS thickness_mean, avg(porosity) AS porosity_mean
   FROM run_time_series
   WHERE experiment IN ('liggghts_steady_scaled', 'liggghts_steady_scaled_liggghts')
-    AND step % 1000 = 0
+    AND CAST(round(time * 1e6) AS INTEGER) % 20 = 0
   GROUP BY run_id ORDER BY run_id"
 "$gsx" query -w "$workdir" "
   SELECT run_label, count(*) AS snapshots, avg(contacts) AS contacts_mean, avg(b_mean) AS b_mean,

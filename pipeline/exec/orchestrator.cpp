@@ -156,7 +156,8 @@ bool Orchestrator::recompute_if_pruned_and_needed(std::size_t shear) {
   if (!manifest || !has_pruned_artifacts(*manifest)) return false;
   spdlog::info("{}: its snapshots were pruned and {} needs them; recomputing it", stage_name(shear),
                stage_name(*needing));
-  std::filesystem::remove(dir / stages::kManifestFile);
+  // Kept to check the recomputed segment against (finish()): the later segments were built on it.
+  std::filesystem::rename(dir / stages::kManifestFile, dir / kPrunedManifestFile);
   slots_[shear].state = StageStatus::pending;
   store_.mark_status(plan_.stage(shear).key, StageStatus::pending);
   ++recomputed_;
@@ -164,12 +165,14 @@ bool Orchestrator::recompute_if_pruned_and_needed(std::size_t shear) {
 }
 
 void Orchestrator::prune_if_consumed(std::size_t shear) {
-  if (!experiment_.prune_snapshots || slots_[shear].state != StageStatus::done) return;
-  for (std::size_t d : plan_.dependents(shear)) {
-    if (plan_.stage(d).kind == dag::StageKind::analyze && slots_[d].state != StageStatus::done) {
-      return;
-    }
+  if (!experiment_.prune_snapshots || plan_.stage(shear).kind != dag::StageKind::shear ||
+      slots_[shear].state != StageStatus::done) {
+    return;
   }
+  // Every analysis of the segment that any experiment of the workdir recorded (a continued run's
+  // source segments have none in its own plan) must be done, and there must be one.
+  const auto readers = store_.analysis_readers(plan_.stage(shear).key);
+  if (readers.total == 0 || readers.not_done > 0) return;
   try {
     const std::uint64_t freed = prune_snapshots(stage_dir(shear));
     if (freed > 0) {
@@ -287,6 +290,15 @@ void Orchestrator::finish(const StageEnd& end, bool stopping) {
     }
   }
   if (manifest) {
+    if (const auto differs = differs_from_pruned_original(dir, *manifest)) {
+      fail(i, 0,
+           fmt::format("recomputed to restore its pruned snapshots, it differs from the segment "
+                       "its later stages were built on ({}); recompute those with gsx run "
+                       "--rerun {}",
+                       *differs, stage.key.substr(0, 12)));
+      skip_dependants(i);
+      return;
+    }
     if (end.cpu_seconds) manifest->worker.cpu_seconds = *end.cpu_seconds;
     if (end.peak_memory_bytes) manifest->worker.peak_memory_bytes = *end.peak_memory_bytes;
     if (ingest(i, *manifest)) {

@@ -10,6 +10,20 @@ bool is_snapshot(const stages::Artifact& artifact) {
 }
 }  // namespace
 
+std::optional<std::string> differs_from_pruned_original(const std::filesystem::path& stage_dir,
+                                                        const stages::Manifest& recomputed) {
+  const auto original_path = stage_dir / kPrunedManifestFile;
+  if (!std::filesystem::exists(original_path)) return std::nullopt;
+  const auto original = stages::read_manifest_file(original_path);
+  for (const auto& before : original->artifacts) {
+    const auto now = std::find_if(recomputed.artifacts.begin(), recomputed.artifacts.end(),
+                                  [&](const stages::Artifact& a) { return a.path == before.path; });
+    if (now == recomputed.artifacts.end() || now->sha256 != before.sha256) return before.path;
+  }
+  std::filesystem::remove(original_path);
+  return std::nullopt;
+}
+
 bool has_pruned_artifacts(const stages::Manifest& manifest) {
   return std::any_of(manifest.artifacts.begin(), manifest.artifacts.end(),
                      [](const stages::Artifact& a) { return a.pruned; });

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -75,6 +76,28 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
   const json& c = run.config;
   if (!is_continued(c)) return;
   const std::string in_run = run.label == "base" ? "" : fmt::format(" (run {})", run.label);
+  // A sweep or series may set continuation keys that the base's continuation does not have.
+  const json& given = c.at("continuation");
+  bool complete = true;
+  for (const char* required : {"/from_displacement", "/shear/displacement",
+                               "/perturbation/amplitude", "/perturbation/seed"}) {
+    const json::json_pointer pointer(required);
+    if (pointer.parent_pointer().to_string() == "/perturbation" &&
+        !given.contains("perturbation")) {
+      continue;
+    }
+    if (given.contains(pointer)) continue;
+    std::string dotted = std::string(required).substr(1);
+    std::replace(dotted.begin(), dotted.end(), '/', '.');
+    errors.add(
+        where(run, "continuation"),
+        fmt::format("continuation.{} is missing: a continuation needs from_displacement and "
+                    "shear.displacement, a perturbation both amplitude and seed; set them in "
+                    "base.continuation{}",
+                    dotted, in_run));
+    complete = false;
+  }
+  if (!complete) return;
   const double from = c.at("continuation").at("from_displacement").get<double>();
   const double segment = c.at("shear").at("segment_displacement").get<double>();
   const double source_end = c.at("shear").at("displacement").get<double>();

@@ -53,7 +53,9 @@ std::string runs_table(store::Database& db, const std::string& experiment) {
       "min(p.gsx_version), min(p.git_commit), min(s.physics_version), sum(p.wall_seconds), "
       "sum(p.cpu_seconds), count(DISTINCT rs.stage_key) "
       "FROM runs r JOIN experiments e USING (experiment_id) "
-      "JOIN run_stages rs ON rs.run_id = r.run_id JOIN stages s ON s.stage_key = rs.stage_key "
+      // A continued run's source segments are its source's cost, not its own.
+      "JOIN run_stages rs ON rs.run_id = r.run_id AND rs.role NOT LIKE 'source/%' "
+      "JOIN stages s ON s.stage_key = rs.stage_key "
       "LEFT JOIN provenance p ON p.stage_key = rs.stage_key "
       "WHERE e.name = ? AND e.last_run_at = (SELECT max(last_run_at) FROM experiments "
       "WHERE name = e.name) GROUP BY r.run_id ORDER BY r.run_id");

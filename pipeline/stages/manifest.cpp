@@ -32,7 +32,10 @@ void write_manifest(const std::filesystem::path& stage_dir, const Manifest& mani
 }
 
 std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir) {
-  const auto path = stage_dir / kManifestFile;
+  return read_manifest_file(stage_dir / kManifestFile);
+}
+
+std::optional<Manifest> read_manifest_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return std::nullopt;
   try {
     const json document = json::parse(util::read_text_file(path));

@@ -219,6 +219,15 @@ void ResultsStore::record_plan(const dag::Plan& plan, const std::vector<std::int
   transaction.commit();
 }
 
+ResultsStore::AnalysisReaders ResultsStore::analysis_readers(const std::string& key) {
+  Statement s = db_.prepare(
+      "SELECT count(*), coalesce(sum(s.status <> 'done'), 0) FROM stage_inputs i "
+      "JOIN stages s ON s.stage_key = i.stage_key WHERE i.input_key = ? AND s.kind = 'analyze'");
+  s.bind(1, key);
+  s.step();
+  return {s.column_int(0), s.column_int(1)};
+}
+
 void ResultsStore::mark_running(const std::string& key, std::int64_t pid, const std::string& host,
                                 const std::string& now) {
   Statement s = db_.prepare(

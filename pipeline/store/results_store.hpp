@@ -72,6 +72,13 @@ class ResultsStore {
                      const experiment::Experiment& experiment, std::optional<std::int64_t> seed);
 
   std::unordered_map<std::string, StageRecord> stage_records();
+  // The analyze stages, of every experiment recorded in the workdir, that read stage `key`, and
+  // how many of them are not done (exec/snapshot_pruning.hpp prunes only when none is).
+  struct AnalysisReaders {
+    std::int64_t total = 0;
+    std::int64_t not_done = 0;
+  };
+  AnalysisReaders analysis_readers(const std::string& key);
   std::optional<PreviousStage> previous_stage(const std::string& experiment_name,
                                               const std::string& current_hash,
                                               const std::string& run_label, std::size_t run_index,

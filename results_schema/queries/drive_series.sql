@@ -6,19 +6,25 @@
 -- their Wilson intervals and the null at random stick times), z-bar's dip less the null's, and
 -- b-bar's stick slope are those of claims_epoch.sql and claims_stick_trends.sql for the major
 -- slips; the AUC is b-bar's detrended precursor score beside mu's at :horizon_us.
+-- Runs of the experiment's newest recording only; plate_mass (kg; NULL: its grains') tells
+-- runs apart that differ in their top plate too (experiments/plate_mass_scaled.json).
 -- Parameters: :experiment, :horizon_us (e.g. 100).
-WITH own AS (
+WITH newest AS (
+  SELECT r.run_id FROM runs r JOIN experiments e USING (experiment_id)
+   WHERE (:experiment IS NULL OR e.name = :experiment)
+     AND e.last_run_at = (SELECT max(last_run_at) FROM experiments WHERE name = e.name)
+), own AS (
   SELECT run_id, run_label, avg(inertial_number) AS inertial_number,
          max(time) - min(time) AS duration,
          max(shear_displacement) - min(shear_displacement) AS displacement
     FROM run_time_series
-   WHERE :experiment IS NULL OR experiment = :experiment
+   WHERE run_id IN (SELECT run_id FROM newest)
    GROUP BY run_id
 ), slips AS (
   SELECT run_id, count(*) AS events, sum(event_class = 'major') AS major_events,
          sum(t_end - t_start) AS slipping
     FROM run_slip_events
-   WHERE :experiment IS NULL OR experiment = :experiment
+   WHERE run_id IN (SELECT run_id FROM newest)
    GROUP BY run_id
 ), epochs AS (
   SELECT run_id,
@@ -37,12 +43,12 @@ WITH own AS (
          max(CASE signal WHEN 'z_mean' THEN dip_hi - null_mean_dip END) AS z_dip_hi,
          max(CASE signal WHEN 'b_mean' THEN scored END) AS major_scored
     FROM run_epoch_statistics
-   WHERE event_class = 'major' AND (:experiment IS NULL OR experiment = :experiment)
+   WHERE event_class = 'major' AND run_id IN (SELECT run_id FROM newest)
    GROUP BY run_id
 ), trends AS (
   SELECT run_id, slope AS b_stick_slope, slope_lo AS b_slope_lo, slope_hi AS b_slope_hi
     FROM run_stick_trends
-   WHERE signal = 'b_mean' AND (:experiment IS NULL OR experiment = :experiment)
+   WHERE signal = 'b_mean' AND run_id IN (SELECT run_id FROM newest)
 ), skill AS (
   SELECT run_id,
          max(CASE score WHEN 'b_detrended' THEN auc END) AS b_auc,
@@ -51,10 +57,13 @@ WITH own AS (
          max(CASE score WHEN 'mu' THEN auc END) AS mu_auc
     FROM run_precursor_skill
    WHERE abs(horizon * 1e6 - :horizon_us) < 0.5
-     AND (:experiment IS NULL OR experiment = :experiment)
+     AND run_id IN (SELECT run_id FROM newest)
    GROUP BY run_id
 )
-SELECT r.run_label, r.shear_velocity, own.inertial_number, own.displacement,
+SELECT r.run_label, r.shear_velocity,
+       coalesce(json_extract(r.config_json, '$.continuation.plates.mass'),
+                json_extract(r.config_json, '$.plates.mass')) AS plate_mass,
+       own.inertial_number, own.displacement,
        coalesce(slips.events, 0) AS events, coalesce(slips.major_events, 0) AS major_events,
        coalesce(slips.slipping, 0) / own.duration AS duty_cycle,
        epochs.major_scored, epochs.b_fraction, epochs.b_lo, epochs.b_hi, epochs.b_null,
