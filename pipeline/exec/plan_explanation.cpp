@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "dag/plan_format.hpp"
+#include "exec/snapshot_pruning.hpp"
 #include "stages/manifest.hpp"
 #include "store/results_store.hpp"
 #include "util/json_diff.hpp"
@@ -85,6 +86,21 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
     explanation.push_back(
         {i, "run",
          why_not_done(stage, experiment, store ? &*store : nullptr, physics_version, records)});
+  }
+  // A segment whose snapshots were pruned runs again when an analysis that reads it will
+  // (exec/orchestrator.cpp, recompute_if_pruned_and_needed).
+  for (auto& e : explanation) {
+    if (plan.stage(e.stage).kind != dag::StageKind::shear || e.action != "done") continue;
+    const auto manifest = read_manifest(workdir.stage(plan.stage(e.stage).key));
+    if (!manifest || !has_pruned_artifacts(*manifest)) continue;
+    for (std::size_t d : plan.dependents(e.stage)) {
+      if (plan.stage(d).kind == dag::StageKind::analyze && explanation[d].action != "done") {
+        e = {e.stage, "run",
+             "its snapshots were pruned and " + dag::describe_stage(plan.stage(d), experiment) +
+                 " needs them"};
+        break;
+      }
+    }
   }
   return explanation;
 }

@@ -224,6 +224,18 @@ TEST_F(EngineRun, PrunedSnapshotsAreRecomputedWhenAnAnalysisNeedsThem) {
   const auto again = run_pruning(w);
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(again.output.find("recomputing"), std::string::npos) << again.output;
+  // An analysis whose output is gone: --dry-run says the segment runs again, and it does.
+  const auto key = run_process({kGsx, "query", "-w", w.string(), "--format", "csv",
+                                "SELECT stage_key FROM run_stages WHERE role = 'analyze/0'"});
+  const std::string analyze_key = key.output.substr(key.output.find('\n') + 1, 64);
+  fs::remove(w / "stages" / analyze_key / "manifest.json");
+  const auto dry = run_pruning(w, {"--dry-run"});
+  EXPECT_NE(dry.output.find("its snapshots were pruned and analyze/0 of base needs them"),
+            std::string::npos)
+      << dry.output;
+  const auto restored = run_pruning(w);
+  ASSERT_EQ(restored.exit_code, 0) << restored.output;
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
   const auto rerun = run_pruning(w, {"--rerun", "analyze/0 of base"});
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_NE(rerun.output.find("its snapshots were pruned and analyze/0 of base needs them"),
