@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <initializer_list>
 #include <thread>
 
 #include "gsx_process.hpp"
@@ -46,6 +47,19 @@ class EngineRun : public ::testing::Test {
   ProcessResult run(const fs::path& workdir) {
     return run_process({kGsx, "run", experiment_.string(), "--workdir", workdir.string(), "--jobs",
                         "2", "--progress", "log"});
+  }
+  // Starts `gsx run <experiment> --workdir <workdir>` again and again, each killed with SIGKILL
+  // after the next of `delays_ms`.
+  void kill_runs(const fs::path& experiment, const fs::path& workdir,
+                 std::initializer_list<int> delays_ms) {
+    for (int delay_ms : delays_ms) {
+      const pid_t pid = start_process({kGsx, "run", experiment.string(), "--workdir",
+                                       workdir.string(), "--jobs", "2", "--progress", "log"},
+                                      root_ / "kill.out");
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+      ::kill(pid, SIGKILL);
+      wait_process(pid);
+    }
   }
   fs::path root_;
   fs::path experiment_;
@@ -115,14 +129,7 @@ TEST_F(EngineRun, KillNineAtSeveralPointsThenResumeIsBitIdentical) {
   ASSERT_EQ(run(reference).exit_code, 0);
   const std::string expected = dump_results(reference / "gsx.sqlite");
   const fs::path w = root_ / "w";
-  for (int delay_ms : {700, 1500, 2500, 3500}) {
-    const pid_t pid = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
-                                     "--jobs", "2", "--progress", "log"},
-                                    root_ / "kill.out");
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    ::kill(pid, SIGKILL);
-    wait_process(pid);
-  }
+  kill_runs(experiment_, w, {700, 1500, 2500, 3500});
   const auto last = run(w);
   ASSERT_EQ(last.exit_code, 0) << last.output;
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), expected);
@@ -178,14 +185,7 @@ TEST_F(EngineRun, AContinuedRunSharesItsSourcesStagesAndResumesBitIdentically) {
   const fs::path reference = root_ / "reference";
   ASSERT_EQ(run_steps(reference).exit_code, 0);
   const fs::path killed = root_ / "killed";
-  for (int delay_ms : {700, 1500, 2500}) {
-    const pid_t pid = start_process({kGsx, "run", steps.string(), "--workdir", killed.string(),
-                                     "--jobs", "2", "--progress", "log"},
-                                    root_ / "kill.out");
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    ::kill(pid, SIGKILL);
-    wait_process(pid);
-  }
+  kill_runs(steps, killed, {700, 1500, 2500});
   const auto last = run_steps(killed);
   ASSERT_EQ(last.exit_code, 0) << last.output;
   EXPECT_EQ(dump_results(killed / "gsx.sqlite"), dump_results(reference / "gsx.sqlite"));
