@@ -381,6 +381,7 @@ class Workdir:
                                run)
         frame["file"] = [str(self._stage_file(key, rel))
                          for key, rel in zip(frame["stage_key"], frame["path"])]
+        frame["present"] = [os.path.exists(f) for f in frame["file"]]
         return frame
 
     def snapshots(self, run: RunKey | None = None) -> pd.DataFrame:
@@ -388,7 +389,9 @@ class Workdir:
 
         Each row: run_id, run_label, role (``shear/<segment>``), snapshot (index within the
         run), stage_key, path (relative to the stage directory), sha256, bytes, file (full
-        path). Read one with ``snapshot(run, k)``.
+        path), present (False once pruned: a workdir with ``execution.prune_snapshots`` deletes
+        a segment's snapshots after its analysis; the measures stay in ``network``). Read one
+        with ``snapshot(run, k)``.
         """
         with self._connect() as db:
             ids = self._run_ids(db, run)
@@ -403,6 +406,7 @@ class Workdir:
                      frame["path"].str.extract(r"snapshot_(\d+)\.tsv$")[0].astype(np.int64))
         frame["file"] = [str(self._stage_file(key, rel))
                          for key, rel in zip(frame["stage_key"], frame["path"])]
+        frame["present"] = [os.path.exists(f) for f in frame["file"]]
         return frame
 
     def snapshot(self, run: RunKey, index: int, measures: bool = True,
@@ -436,8 +440,13 @@ class Workdir:
                    else "it has none (did its shear write snapshots, outputs.snapshot_interval?)")
             raise ValueError(f"run {run!r} of {self.path} has no snapshot {index}; {has}")
         stage_key, sha256 = found
-        snapshot = read_snapshot_file(self._stage_file(stage_key, name),
-                                      sha256 if verify else None)
+        file = self._stage_file(stage_key, name)
+        if not file.exists() and self._pruned(stage_key, name):
+            raise ValueError(
+                f"snapshot {index} of run {run!r} ({file}) was pruned once analysed "
+                "(execution.prune_snapshots); its measures are in network(), and gsx run "
+                "recomputes the file when an analysis that needs it is pending")
+        snapshot = read_snapshot_file(file, sha256 if verify else None)
         start = self._shear_start_time(stage_key)
         if start is not None:
             snapshot.time = snapshot.engine_time - start
@@ -538,6 +547,14 @@ class Workdir:
                 f"WHERE r.run_id IN ({_marks(ids)}) "
                 f"ORDER BY r.run_id, {_SEGMENT_ORDER}, {order}", ids)
             return _numeric_columns(db, table, frame)
+
+    def _pruned(self, stage_key: str, relative: str) -> bool:
+        # The stage's manifest marks the artifacts the orchestrator deleted (stages/manifest.hpp).
+        try:
+            manifest = json.loads(self._stage_file(stage_key, "manifest.json").read_text())
+        except (OSError, ValueError):
+            return False
+        return any(a.get("path") == relative and a.get("pruned") for a in manifest.get("artifacts", []))
 
     def _stage_file(self, stage_key: str, relative: str) -> Path:
         return self.path / "stages" / stage_key / relative
