@@ -35,11 +35,6 @@ std::vector<std::string> continued_paths(const json& continuation) {
   return paths;
 }
 
-std::string where(const RunSpec& run, const std::string& dotted) {
-  const auto it = run.origins.find(dotted);
-  return it != run.origins.end() ? it->second : base_pointer(dotted);
-}
-
 // The source's segments that fit in from_displacement (a relative tolerance keeps 0.3 / 0.1 at 3).
 double segments_in(const json& config) {
   return config.at("continuation").at("from_displacement").get<double>() /
@@ -90,7 +85,7 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
     std::string dotted = std::string(required).substr(1);
     std::replace(dotted.begin(), dotted.end(), '/', '.');
     errors.add(
-        where(run, "continuation"),
+        value_pointer(run, "continuation"),
         fmt::format("continuation.{} is missing: a continuation needs from_displacement and "
                     "shear.displacement, a perturbation both amplitude and seed; set them in "
                     "base.continuation{}",
@@ -103,14 +98,14 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
   const double source_end = c.at("shear").at("displacement").get<double>();
   const double segments = segments_in(c);
   if (std::llround(segments) < 1 || std::abs(segments - std::round(segments)) > 1e-9 * segments) {
-    errors.add(where(run, "continuation.from_displacement"),
+    errors.add(value_pointer(run, "continuation.from_displacement"),
                fmt::format("{:g} m is not a whole number of the source's segments "
                            "(shear.segment_displacement {:g} m): a continuation starts where a "
                            "source segment ends, whose state is kept{}",
                            from, segment, in_run));
   }
   if (from > source_end * (1 + 1e-12)) {
-    errors.add(where(run, "continuation.from_displacement"),
+    errors.add(value_pointer(run, "continuation.from_displacement"),
                fmt::format("{:g} m is past the end of the source's shear (shear.displacement "
                            "{:g} m){}",
                            from, source_end, in_run));
@@ -119,7 +114,7 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
   if (c.at("shear").at("drive_stiffness").get<double>() > 0 &&
       continuation.at("shear").contains("velocity") &&
       continuation.at("shear").at("velocity") != c.at("shear").at("velocity")) {
-    errors.add(where(run, "continuation.shear.velocity"),
+    errors.add(value_pointer(run, "continuation.shear.velocity"),
                "cannot change under a drive spring (shear.drive_stiffness > 0): the driver's "
                "position is the velocity times the shear's time, so it would jump" +
                    in_run);
@@ -128,7 +123,7 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
     const double amplitude = continuation.at("perturbation").at("amplitude").get<double>();
     const double d_min = c.at("particles").at("diameter_min").get<double>();
     if (!(amplitude < 0.005 * d_min)) {
-      errors.add(where(run, "continuation.perturbation.amplitude"),
+      errors.add(value_pointer(run, "continuation.perturbation.amplitude"),
                  fmt::format("{:g} m is not below 0.01 of the smallest grain radius ({:g} m): a "
                              "perturbation, not a rearrangement{}",
                              amplitude, 0.005 * d_min, in_run));
@@ -139,7 +134,7 @@ void check_continuation(const RunSpec& run, Diagnostics& errors, Diagnostics& wa
   RunSpec continued = run;
   continued.config = sheared_configuration(c);
   for (const auto& path : continued_paths(continuation)) {
-    continued.origins[path] = where(run, "continuation." + path);
+    continued.origins[path] = value_pointer(run, "continuation." + path);
   }
   continued.shear_velocity = continued.config.at("shear").at("velocity").get<double>();
   check_run_physics(continued, errors, warnings);

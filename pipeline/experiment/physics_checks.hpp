@@ -8,4 +8,8 @@ namespace gsx::experiment {
 // Errors go to `errors`, doubts that do not stop a run (the inertial number) to `warnings`.
 void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& warnings);
 
+// The JSON pointer where a run's value at a dotted path came from: its sweep, series or protocol
+// entry, else the base.
+std::string value_pointer(const RunSpec& run, const std::string& dotted);
+
 }  // namespace gsx::experiment

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <fstream>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "gsx_process.hpp"
@@ -60,6 +61,15 @@ class EngineRun : public ::testing::Test {
       ::kill(pid, SIGKILL);
       wait_process(pid);
     }
+  }
+  // The tiny experiment with `changes` merged in (RFC 7386), as <root>/<name>.json.
+  fs::path variant(const std::string& name, const nlohmann::json& changes) {
+    std::ifstream in(experiment_);
+    nlohmann::json document = nlohmann::json::parse(in);
+    document.merge_patch(changes);
+    const fs::path path = root_ / (name + ".json");
+    std::ofstream(path) << document.dump(2);
+    return path;
   }
   fs::path root_;
   fs::path experiment_;
@@ -141,21 +151,12 @@ TEST_F(EngineRun, KillNineAtSeveralPointsThenResumeIsBitIdentical) {
 // statistics against the drive when it can; and killed at several points then resumed, it ends with
 // the rows of an uninterrupted run.
 TEST_F(EngineRun, AContinuedRunSharesItsSourcesStagesAndResumesBitIdentically) {
-  const fs::path steps = root_ / "steps.json";
-  std::ofstream(steps) << R"({
+  const fs::path steps = variant("steps", nlohmann::json::parse(R"({
     "name": "steps",
-    "base": {
-      "particles": {"count": 100},
-      "box": {"lx": "1 mm", "ly": "0.5 mm", "lz": "0.8 mm"},
-      "loading": {"confining_stress": "500 kPa"},
-      "consolidation": {"max_duration": "1 ms"},
-      "shear": {"velocity": "6 mm/s", "displacement": "0.006 mm", "segment_displacement": "0.003 mm"},
-      "outputs": {"sample_interval": "5 us", "snapshot_interval": "0.1 ms"},
-      "continuation": {"from_displacement": "0.003 mm", "shear": {"displacement": "0.003 mm"}}
-    },
+    "base": {"continuation": {"from_displacement": "0.003 mm", "shear": {"displacement": "0.003 mm"}}},
     "series": [{"label": "v3", "set": {"continuation.shear.velocity": "3 mm/s"}},
                {"label": "v1.5", "set": {"continuation.shear.velocity": "1.5 mm/s"}}]
-  })";
+  })"));
   const auto run_steps = [&](const fs::path& workdir) {
     return run_process({kGsx, "run", steps.string(), "--workdir", workdir.string(), "--jobs", "2",
                         "--progress", "log"});
@@ -197,14 +198,7 @@ TEST_F(EngineRun, AContinuedRunSharesItsSourcesStagesAndResumesBitIdentically) {
 TEST_F(EngineRun, PrunedSnapshotsAreRecomputedWhenAnAnalysisNeedsThem) {
   const fs::path reference = root_ / "reference";
   ASSERT_EQ(run(reference).exit_code, 0);
-  std::string text;
-  {
-    std::ifstream in(experiment_);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const fs::path pruning = root_ / "pruning.json";
-  std::ofstream(pruning) << text.substr(0, text.rfind('}')) +
-                                R"(, "execution": {"prune_snapshots": true}})";
+  const fs::path pruning = variant("pruning", {{"execution", {{"prune_snapshots", true}}}});
   const auto run_pruning = [&](const fs::path& workdir, std::vector<std::string> more = {}) {
     std::vector<std::string> argv{
         kGsx, "run", pruning.string(), "--workdir", workdir.string(), "--progress", "log"};
