@@ -27,6 +27,8 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
+# libcrypto's SHA-256 for stage keys and artifact checks (pipeline/util/sha256.hpp).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # cairo draws the report's figures, one code path for SVG and PNG (pipeline/report/).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

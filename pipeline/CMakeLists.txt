@@ -60,7 +60,7 @@ target_compile_options(gsx_pipeline PUBLIC
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds -Wno-restrict -Wno-stringop-overflow>)
 target_link_libraries(gsx_pipeline PUBLIC gsx_dem gsx_network nlohmann_json::nlohmann_json
                       SQLite::SQLite3 spdlog::spdlog fmt::fmt CLI11::CLI11 Threads::Threads
-                      PkgConfig::CAIRO
+                      PkgConfig::CAIRO OpenSSL::Crypto
                       PRIVATE gsx_compiler_policy)
 
 add_executable(gsx cli/main.cpp)

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(build-essential cmake g++ clang-format pkg-config
   libeigen3-dev nlohmann-json3-dev libsqlite3-dev sqlite3 libboost-graph-dev
   libspdlog-dev libfmt-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev python3)
+  libcairo2-dev libssl-dev python3)
 tests=(liggghts python3-networkx python3-pandas python3-vtk9)
 for option in "$@"; do
   case "$option" in

@@ -57,6 +57,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     int jobs = exec::available_cpus();
     int retries = 0;
     bool dry_run = false;
+    bool verify = false;
     std::string progress = "auto";
     std::string executor;
     bool follow = false;
@@ -78,6 +79,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_flag("--dry-run,-n", options->dry_run,
                     "List what would run and why (new, done, invalidated by which parameter)");
+  command->add_flag("--verify", options->verify,
+                    "Hash every artifact of the done stages (default: only files whose size, "
+                    "mtime, ctime or inode changed since they were last hashed)");
   command
       ->add_option("--progress", options->progress,
                    "bar (redrawn line), log (periodic lines) or auto (bar on a terminal)")
@@ -108,10 +112,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
     } catch (const std::invalid_argument& e) {
       throw UserError(e.what(), kUsage);
     }
+    const auto artifact_check = options->verify ? stages::ArtifactCheck::every_byte
+                                                : stages::ArtifactCheck::unchanged_files_trusted;
     if (options->dry_run) {
-      fmt::print("{}",
-                 exec::format_explanation(plan, experiment,
-                                          exec::explain_plan(plan, experiment, workdir, version)));
+      fmt::print("{}", exec::format_explanation(
+                           plan, experiment,
+                           exec::explain_plan(plan, experiment, workdir, version, artifact_check)));
       exit_code = kOk;
       return;
     }
@@ -126,6 +132,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
         options->progress == "bar" || (options->progress == "auto" && ::isatty(STDERR_FILENO));
     run_options.physics_version = version;
     run_options.rerun = rerun;
+    run_options.artifact_check = artifact_check;
     const std::vector<std::string> worker{exec::current_executable().string(), "worker"};
     std::unique_ptr<exec::Executor> executor;
     if (executor_name == "slurm") {

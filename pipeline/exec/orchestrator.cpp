@@ -72,12 +72,14 @@ std::string log_tail(const std::filesystem::path& log, std::size_t lines) {
 
 Orchestrator::Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
                            const Workdir& workdir, std::string physics_version, int retries,
-                           const std::vector<std::size_t>& rerun)
+                           const std::vector<std::size_t>& rerun,
+                           stages::ArtifactCheck artifact_check)
     : experiment_(experiment),
       plan_(plan),
       workdir_(workdir),
       physics_version_(std::move(physics_version)),
       retries_(retries),
+      artifact_check_(artifact_check),
       lock_(with_stage_directory(workdir)),
       store_(store::ResultsStore::open_for_writing(workdir.database())),
       slots_(plan.size()) {
@@ -120,8 +122,10 @@ void Orchestrator::reconcile() {
       spdlog::warn("{}; recomputing the stage", e.what());
     }
     if (manifest) {
-      const auto damaged = stages::damaged_artifacts(dir, *manifest);
+      const auto check = stages::check_artifacts(dir, *manifest, artifact_check_);
+      const auto& damaged = check.damaged;
       if (damaged.empty()) {
+        stages::record_artifact_stamps(dir, check.newly_hashed);
         if (record.status == StageStatus::done || ingest(i, *manifest)) {
           slots_[i].state = StageStatus::done;
         } else {

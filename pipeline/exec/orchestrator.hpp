@@ -14,6 +14,7 @@
 #include "exec/progress_display.hpp"
 #include "exec/workdir.hpp"
 #include "experiment/experiment.hpp"
+#include "stages/artifact_check.hpp"
 #include "store/results_store.hpp"
 
 namespace gsx::exec {
@@ -60,7 +61,8 @@ class Orchestrator {
   // reconciles every stage with its directory.
   Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
                const Workdir& workdir, std::string physics_version, int retries,
-               const std::vector<std::size_t>& rerun = {});
+               const std::vector<std::size_t>& rerun = {},
+               stages::ArtifactCheck artifact_check = stages::ArtifactCheck::unchanged_files_trusted);
 
   const dag::Plan& plan() const { return plan_; }
   const experiment::Experiment& experiment() const { return experiment_; }
@@ -115,6 +117,7 @@ class Orchestrator {
   Workdir workdir_;
   std::string physics_version_;
   int retries_;
+  stages::ArtifactCheck artifact_check_;
   WorkdirLock lock_;
   store::ResultsStore store_;
   std::vector<Slot> slots_;

@@ -12,7 +12,6 @@
 namespace gsx::exec {
 namespace {
 
-using stages::damaged_artifacts;
 using stages::Manifest;
 using stages::read_manifest;
 
@@ -50,7 +49,8 @@ std::string why_not_done(const dag::Stage& stage, const experiment::Experiment& 
 std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
                                            const experiment::Experiment& experiment,
                                            const Workdir& workdir,
-                                           const std::string& physics_version) {
+                                           const std::string& physics_version,
+                                           stages::ArtifactCheck artifact_check) {
   std::optional<store::ResultsStore> store;
   std::unordered_map<std::string, store::StageRecord> records;
   if (std::filesystem::exists(workdir.database())) {
@@ -70,7 +70,7 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
       continue;
     }
     if (manifest) {
-      const auto damaged = damaged_artifacts(dir, *manifest);
+      const auto damaged = stages::check_artifacts(dir, *manifest, artifact_check).damaged;
       if (!damaged.empty()) {
         explanation.push_back({i, "run", "artifact " + damaged.front() + " is damaged"});
         continue;

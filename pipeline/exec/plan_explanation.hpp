@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dag/plan.hpp"
+#include "stages/artifact_check.hpp"
 #include "exec/workdir.hpp"
 
 namespace gsx::exec {
@@ -19,7 +20,8 @@ struct StageExplanation {
 std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
                                            const experiment::Experiment& experiment,
                                            const Workdir& workdir,
-                                           const std::string& physics_version);
+                                           const std::string& physics_version,
+                                           stages::ArtifactCheck artifact_check);
 std::string format_explanation(const dag::Plan& plan, const experiment::Experiment& experiment,
                                const std::vector<StageExplanation>& explanation);
 

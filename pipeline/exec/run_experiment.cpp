@@ -47,7 +47,7 @@ class StopSignals {
 RunSummary run_experiment(const experiment::Experiment& experiment, const dag::Plan& plan,
                           const Workdir& workdir, const RunOptions& options, Executor& executor) {
   Orchestrator run(experiment, plan, workdir, options.physics_version, options.retries,
-                   options.rerun);
+                   options.rerun, options.artifact_check);
   const StopSignals signals;
   if (run.any_launchable_with_inputs_done()) spdlog::info("running {}", experiment.name);
   ProgressDisplay display(options.terminal, std::chrono::seconds(10));

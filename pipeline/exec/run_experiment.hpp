@@ -14,6 +14,7 @@
 #include "exec/orchestrator.hpp"
 #include "exec/workdir.hpp"
 #include "experiment/experiment.hpp"
+#include "stages/artifact_check.hpp"
 
 namespace gsx::exec {
 
@@ -27,6 +28,8 @@ struct RunOptions {
   std::chrono::seconds stop_grace{120};
   // Stages recomputed from their start (exec/stage_selection.hpp: with their dependants).
   std::vector<std::size_t> rerun;
+  // How done stages' artifacts are checked (gsx run --verify: every byte).
+  stages::ArtifactCheck artifact_check = stages::ArtifactCheck::unchanged_files_trusted;
 };
 
 // Throws WorkdirLocked when another gsx run owns the workdir.

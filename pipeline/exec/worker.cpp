@@ -13,6 +13,7 @@
 #include "exec/child_process.hpp"
 #include "exec/owner_lock.hpp"
 #include "exec/workdir.hpp"
+#include "stages/artifact_check.hpp"
 #include "util/atomic_file.hpp"
 
 namespace gsx::exec {
@@ -102,6 +103,8 @@ int run_worker(const std::filesystem::path& stage_dir, const stages::StageKindRe
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     worker.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
     worker.peak_memory_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
+    // Stamps first: the manifest marks the stage done (stages/artifact_check.hpp).
+    stages::record_artifact_stamps(stage_dir, stages::stamps_of_written(stage_dir, manifest));
     write_manifest(stage_dir, manifest);
     spdlog::info("stage {} done in {:.1f} s", spec.key.substr(0, 12), worker.wall_seconds);
     return kWorkerDone;

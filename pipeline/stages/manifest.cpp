@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include "util/atomic_file.hpp"
-#include "util/sha256.hpp"
 
 namespace gsx::stages {
 
@@ -61,22 +60,6 @@ std::optional<Manifest> read_manifest_file(const std::filesystem::path& path) {
   } catch (const json::exception& e) {
     throw std::runtime_error("malformed manifest " + path.string() + ": " + e.what());
   }
-}
-
-std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
-                                           const Manifest& manifest) {
-  std::vector<std::string> damaged;
-  for (const auto& artifact : manifest.artifacts) {
-    if (artifact.pruned) continue;
-    const auto path = stage_dir / artifact.path;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error) ||
-        std::filesystem::file_size(path, error) != artifact.bytes ||
-        util::sha256_file(path) != artifact.sha256) {
-      damaged.push_back(artifact.path);
-    }
-  }
-  return damaged;
 }
 
 }  // namespace gsx::stages

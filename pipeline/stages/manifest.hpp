@@ -48,9 +48,5 @@ void write_manifest(const std::filesystem::path& stage_dir, const Manifest& mani
 std::optional<Manifest> read_manifest(const std::filesystem::path& stage_dir);
 // The same from a manifest kept under another name (exec/snapshot_pruning.hpp).
 std::optional<Manifest> read_manifest_file(const std::filesystem::path& path);
-// Artifacts missing or whose bytes no longer match their SHA-256; empty when all are intact.
-// Pruned artifacts are not looked for.
-std::vector<std::string> damaged_artifacts(const std::filesystem::path& stage_dir,
-                                           const Manifest& manifest);
 
 }  // namespace gsx::stages

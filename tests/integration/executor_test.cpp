@@ -156,6 +156,18 @@ TEST_F(Executor, DamagedArtifactIsRecomputedToTheSameBytes) {
   EXPECT_NE(again.output.find("does not match its SHA-256; recomputing"), std::string::npos);
   EXPECT_NE(again.output.find("1 recomputed"), std::string::npos);
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
+
+  // The worker stamped what it wrote (stages/artifact_check.hpp): a same-size change in place
+  // with its mtime put back is still caught, by the ctime.
+  const fs::path rewritten = published_time_series(w);
+  const auto written = fs::last_write_time(rewritten);
+  const auto bytes = fs::file_size(rewritten);
+  std::ofstream(rewritten, std::ios::binary | std::ios::trunc) << std::string(bytes, 'x');
+  fs::last_write_time(rewritten, written);
+  const auto third = run(w);
+  ASSERT_EQ(third.exit_code, 0) << third.output;
+  EXPECT_NE(third.output.find("does not match its SHA-256; recomputing"), std::string::npos);
+  EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
 }
 
 TEST_F(Executor, ADamagedDatabaseIsSetAsideAndRebuiltFromTheStages) {

@@ -8,7 +8,7 @@ add_executable(test_pipeline_unit
   layer_config_test.cpp layer_scene_test.cpp layer_files_test.cpp dem_stages_test.cpp
   slip_statistics_test.cpp claims_statistics_test.cpp slip_recorder_test.cpp report_test.cpp json_input_test.cpp
   executor_parts_test.cpp scene_checks_test.cpp vtk_polydata_test.cpp liggghts_dump_test.cpp
-  dump_layer_test.cpp snapshot_pruning_test.cpp)
+  dump_layer_test.cpp snapshot_pruning_test.cpp artifact_check_test.cpp)
 target_link_libraries(test_pipeline_unit PRIVATE gsx_pipeline GTest::gtest_main gsx_compiler_policy)
 target_compile_definitions(test_pipeline_unit PRIVATE
   GSX_BAD_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_experiments"

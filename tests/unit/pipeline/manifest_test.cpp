@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(Manifest, RoundTripsAndDetectsDamage) {
+TEST(Manifest, RoundTripsAndRefusesAMalformedOne) {
   const fs::path dir = fs::temp_directory_path() / ("gsx_manifest_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -33,11 +33,6 @@ TEST(Manifest, RoundTripsAndDetectsDamage) {
   EXPECT_EQ(back->tables.at("time_series"), "a.txt");
   EXPECT_EQ(back->worker.wall_seconds, 1.5);
   EXPECT_EQ(back->worker.host, "h");
-  EXPECT_TRUE(damaged_artifacts(dir, *back).empty());
-  util::write_file_atomically(dir / "a.txt", "hellO");  // same size, other bytes
-  EXPECT_EQ(damaged_artifacts(dir, *back), std::vector<std::string>{"a.txt"});
-  fs::remove(dir / "a.txt");
-  EXPECT_EQ(damaged_artifacts(dir, *back), std::vector<std::string>{"a.txt"});
   util::write_file_atomically(dir / kManifestFile, "{\"stage_key\": 3}");
   EXPECT_THROW(read_manifest(dir), std::runtime_error);
   fs::remove_all(dir);

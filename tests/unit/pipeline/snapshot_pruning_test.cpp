@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "stages/artifact_check.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
@@ -34,7 +35,8 @@ TEST(SnapshotPruning, MarksTheSnapshotsPrunedAndChecksARecomputedSegmentAgainstT
   EXPECT_TRUE(has_pruned_artifacts(*pruned));
   EXPECT_FALSE(pruned->artifacts[0].pruned);
   EXPECT_EQ(pruned->artifacts[1].sha256, util::sha256_hex("grains"));
-  EXPECT_TRUE(stages::damaged_artifacts(dir, *pruned).empty());
+  EXPECT_TRUE(
+      stages::check_artifacts(dir, *pruned, stages::ArtifactCheck::every_byte).damaged.empty());
   EXPECT_EQ(prune_snapshots(dir), 0u);  // nothing left to prune
 
   // Recomputed: the same bytes pass (and the original is dropped), other bytes are named.
