@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -88,17 +87,16 @@ void run_liggghts_network(const NetworkArguments& args) {
           "no potential energy: it needs delta and force (or force_normal) among the keywords "
           "and --material");
     }
-    for (const auto& c : contacts) {
-      if (args.timestep && c.timestep != *args.timestep) continue;
-      const auto a = std::find_if(atoms.begin(), atoms.end(),
-                                  [&](const auto& f) { return f.timestep == c.timestep; });
-      if (a == atoms.end()) {
-        spdlog::warn("timestep {} of {} is not in {}: left out", c.timestep, args.contacts,
-                     *args.particles);
-        continue;
-      }
-      steps.emplace_back(c.timestep, network_io::liggghts_snapshot(*a, *args.particles, c,
-                                                                   args.contacts, layout, options));
+    const auto paired =
+        network_io::pair_frames_by_timestep(atoms, *args.particles, contacts, args.contacts);
+    if (!args.timestep) {
+      for (const auto& why : paired.left_out) spdlog::warn("{}", why);
+    }
+    for (const auto& [a, c] : paired.pairs) {
+      if (args.timestep && contacts[c].timestep != *args.timestep) continue;
+      steps.emplace_back(contacts[c].timestep,
+                         network_io::liggghts_snapshot(atoms[a], *args.particles, contacts[c],
+                                                       args.contacts, layout, options));
     }
   } catch (const network_io::InputError& e) {
     throw UserError(e.what(), kBadInput);

@@ -1,6 +1,7 @@
 #include "liggghts/dump_layer.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -268,23 +269,6 @@ DumpLayerFrame DumpLayerReader::read(const DumpFrame& atoms, const std::string& 
   return frame;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> shared_timesteps(
-    const std::vector<DumpFrame>& atoms, const std::vector<DumpFrame>& contacts) {
-  std::map<std::uint64_t, std::size_t> contacts_at;
-  for (std::size_t k = 0; k < contacts.size(); ++k) contacts_at.emplace(contacts[k].timestep, k);
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  std::uint64_t last = 0;
-  for (std::size_t a = 0; a < atoms.size(); ++a) {
-    const auto it = contacts_at.find(atoms[a].timestep);
-    if (it == contacts_at.end()) continue;
-    // A timestep repeated (a restarted run appending to its dumps) is taken once.
-    if (!pairs.empty() && atoms[a].timestep <= last) continue;
-    last = atoms[a].timestep;
-    pairs.emplace_back(a, it->second);
-  }
-  return pairs;
-}
-
 std::size_t read_layer_run(
     const std::filesystem::path& atoms_path, const std::filesystem::path& contacts_path,
     const std::vector<std::string>& compute_keywords, const DumpLayerOptions& options,
@@ -293,7 +277,10 @@ std::size_t read_layer_run(
   const auto contacts = network_io::read_dump(contacts_path);
   DumpLayerReader reader(options, network_io::pair_gran_local_columns(
                                       compute_keywords, contacts.front().columns.size()));
-  const auto frames = shared_timesteps(atoms, contacts);
+  const auto paired = network_io::pair_frames_by_timestep(atoms, atoms_path.string(), contacts,
+                                                          contacts_path.string());
+  for (const auto& why : paired.left_out) spdlog::warn("{}", why);
+  const auto& frames = paired.pairs;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto& [a, c] = frames[k];
     visit(reader.read(atoms[a], atoms_path.string(), contacts[c], contacts_path.string()), k,

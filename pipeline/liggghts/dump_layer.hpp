@@ -74,14 +74,11 @@ class DumpLayerReader {
   std::map<std::uint32_t, std::pair<double, double>> top_x_;
 };
 
-// The timesteps of `atoms` that `contacts` also has, in order, as pairs of frame indices.
-std::vector<std::pair<std::size_t, std::size_t>> shared_timesteps(
-    const std::vector<network_io::DumpFrame>& atoms,
-    const std::vector<network_io::DumpFrame>& contacts);
-
 // A whole run: reads both dumps and hands every timestep they share, converted in order, to
-// `visit` with its index and their count; returns the count. Throws network_io::InputError for the
-// files and std::invalid_argument for keywords or options a layer cannot be read with.
+// `visit` with its index and their count; returns the count. Frames left out (a timestep in one
+// file only, or repeated) are warned of (network_io::pair_frames_by_timestep). Throws
+// network_io::InputError for the files and std::invalid_argument for keywords or options a layer
+// cannot be read with.
 std::size_t read_layer_run(
     const std::filesystem::path& atoms, const std::filesystem::path& contacts,
     const std::vector<std::string>& compute_keywords, const DumpLayerOptions& options,

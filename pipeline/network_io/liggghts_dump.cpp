@@ -118,6 +118,7 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
     if (line.empty()) continue;
     if (!starts_with(line, "ITEM: TIMESTEP")) reader.fail("expected \"ITEM: TIMESTEP\"");
     DumpFrame frame;
+    frame.timestep_line = reader.line();
     const auto step = words(reader.expect("the timestep"));
     if (step.size() != 1) reader.fail("expected one timestep number");
     frame.timestep = whole(number(step[0], reader), 1e18, "timestep", reader.path(), reader.line());
@@ -136,6 +137,11 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
       const auto bounds = words(reader.expect("the box bounds"));
       if (bounds.size() < 2) reader.fail("expected two box bounds");
       frame.bounds[a] = {number(bounds[0], reader), number(bounds[1], reader)};
+      if (!(frame.bounds[a][0] < frame.bounds[a][1])) {
+        reader.fail(
+            fmt::format("box bounds {} {} along {}: the low bound must be below the high one",
+                        bounds[0], bounds[1], "xyz"[a]));
+      }
     }
     auto columns = words(reader.expect("ITEM: ATOMS or ITEM: ENTRIES"));
     if (columns.size() < 3 || columns[0] != "ITEM:" ||
@@ -156,6 +162,49 @@ std::vector<DumpFrame> read_dump(const std::filesystem::path& path) {
   }
   if (frames.empty()) reader.fail("holds no timestep");
   return frames;
+}
+
+PairedFrames pair_frames_by_timestep(const std::vector<DumpFrame>& atoms,
+                                     const std::string& atoms_file,
+                                     const std::vector<DumpFrame>& contacts,
+                                     const std::string& contacts_file) {
+  PairedFrames paired;
+  // Each file's first frame of every timestep, after refusing frames out of order.
+  const auto first_frames = [&](const std::vector<DumpFrame>& frames, const std::string& file) {
+    std::map<std::uint64_t, std::size_t> first;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const auto& f = frames[k];
+      if (k > 0 && f.timestep < frames[k - 1].timestep) {
+        throw InputError(file, f.timestep_line,
+                         fmt::format("timestep {} follows timestep {}: frames out of order",
+                                     f.timestep, frames[k - 1].timestep));
+      }
+      if (!first.emplace(f.timestep, k).second) {
+        paired.left_out.push_back(
+            fmt::format("{} line {}: timestep {} repeated, its first frame kept", file,
+                        f.timestep_line, f.timestep));
+      }
+    }
+    return first;
+  };
+  const auto atoms_at = first_frames(atoms, atoms_file);
+  const auto contacts_at = first_frames(contacts, contacts_file);
+  const auto only_in = [&](const auto& here, const std::vector<DumpFrame>& frames,
+                           const std::string& file, const auto& there, const std::string& other) {
+    for (const auto& [step, k] : here) {
+      if (!there.contains(step)) {
+        paired.left_out.push_back(fmt::format("{} line {}: timestep {} is not in {}, left out",
+                                              file, frames[k].timestep_line, step, other));
+      }
+    }
+  };
+  only_in(atoms_at, atoms, atoms_file, contacts_at, contacts_file);
+  only_in(contacts_at, contacts, contacts_file, atoms_at, atoms_file);
+  for (const auto& [step, a] : atoms_at) {
+    const auto c = contacts_at.find(step);
+    if (c != contacts_at.end()) paired.pairs.emplace_back(a, c->second);
+  }
+  return paired;
 }
 
 PairGranLocalColumns pair_gran_local_columns(const std::vector<std::string>& given_keywords,

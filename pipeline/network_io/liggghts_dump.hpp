@@ -28,6 +28,7 @@ struct DumpFrame {
   std::vector<double> values;  // rows × columns
   std::array<std::array<double, 2>, 3> bounds{};
   std::array<bool, 3> periodic{};  // from the BOX BOUNDS flags (pp)
+  std::size_t timestep_line = 0;   // of its "ITEM: TIMESTEP" in the file, for messages
   std::size_t first_line = 0;      // of the first row in the file, for messages
 
   std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
@@ -39,8 +40,23 @@ struct DumpFrame {
 // True when the file starts as a LIGGGHTS or LAMMPS dump does ("ITEM: TIMESTEP").
 bool is_dump_file(const std::filesystem::path& path);
 
-// Every timestep of a dump, in file order.
+// Every timestep of a dump, in file order. Refuses box bounds whose low bound is not below the
+// high one (as written high before low: the box would have a negative length).
 std::vector<DumpFrame> read_dump(const std::filesystem::path& path);
+
+// The frames of one run's two dumps (atoms and contacts) paired by timestep, in order, as indices.
+// Frames out of order in either file (a timestep below the one before) are refused (InputError
+// with the file and line). A timestep repeated in a file (a restarted run appending to its dumps)
+// keeps its first frame, and a timestep in only one of the files is left out; each of those is
+// named in `left_out`, for the caller to say.
+struct PairedFrames {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (atoms frame, contacts frame)
+  std::vector<std::string> left_out;  // "file line N: timestep T ..." per frame not paired
+};
+PairedFrames pair_frames_by_timestep(const std::vector<DumpFrame>& atoms,
+                                     const std::string& atoms_file,
+                                     const std::vector<DumpFrame>& contacts,
+                                     const std::string& contacts_file);
 
 // Where the values of a pair/gran/local row are, from the compute's keywords.
 struct PairGranLocalColumns {

@@ -57,6 +57,49 @@ TEST(LiggghtsDump, ARowOfTheWrongLengthIsRefusedWithItsLine) {
   fs::remove(path);
 }
 
+TEST(LiggghtsDump, BoxBoundsWrittenHighBeforeLowAreRefusedWithTheirLine) {
+  std::string text = kTwoTimesteps;
+  text.replace(text.rfind("0 2\n"), 4, "2 0\n");
+  const fs::path path = write("bounds.dump", text);
+  try {
+    read_dump(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ":17: box bounds 2 0 along y"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(path);
+}
+
+// Timesteps 0 500 1000 1000 (repeated) in the atoms, 500 1000 1500 in the contacts: 500 and 1000
+// paired; 0, 1500 and the repeat named; a file whose timesteps go back is refused with its line.
+TEST(LiggghtsDump, FramesArePairedByTimestepAndNoneIsLeftOutWithoutAWord) {
+  const auto frame = [](std::uint64_t step) {
+    DumpFrame f;
+    f.timestep = step;
+    f.timestep_line = 1 + step / 100;
+    return f;
+  };
+  const std::vector<DumpFrame> atoms{frame(0), frame(500), frame(1000), frame(1000)};
+  const std::vector<DumpFrame> contacts{frame(500), frame(1000), frame(1500)};
+  const auto paired = pair_frames_by_timestep(atoms, "a.dump", contacts, "c.dump");
+  EXPECT_EQ(paired.pairs, (std::vector<std::pair<std::size_t, std::size_t>>{{1, 0}, {2, 1}}));
+  EXPECT_EQ(paired.left_out, (std::vector<std::string>{
+                                 "a.dump line 11: timestep 1000 repeated, its first frame kept",
+                                 "a.dump line 1: timestep 0 is not in c.dump, left out",
+                                 "c.dump line 16: timestep 1500 is not in a.dump, left out"}));
+  const std::vector<DumpFrame> back{frame(500), frame(0)};
+  try {
+    pair_frames_by_timestep(atoms, "a.dump", back, "c.dump");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.dump:1: timestep 0 follows timestep 500"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LiggghtsDump, KeywordsTakeLiggghtsFixedOrderWhateverTheOrderGiven) {
   // As Debian's LIGGGHTS 3.8 writes "delta force id vel": vel 6, id 3, force 3, delta 1.
   const auto a = pair_gran_local_columns({"delta", "force", "id", "vel"}, 13);
