@@ -16,6 +16,13 @@ namespace {
 
 using nlohmann::json;
 
+// -0 as 0, so that the same physics gives the same stage keys (their JSON dumps "-0.0"). JSON's
+// integer and float spellings of one value (1 and 1.0) still dump differently: making them one
+// would change the key of every finished stage, including those of defaults written as integers.
+json without_negative_zero(const json& value) {
+  return value.is_number_float() && value.get<double>() == 0.0 ? json(0.0) : value;
+}
+
 std::string type_name(const json& value) {
   if (value.is_number_integer()) return "integer";
   if (value.is_number()) return "number";
@@ -127,7 +134,7 @@ json SchemaValidator::canonicalize(const json& schema_in, const json& value,
       return nullptr;
     }
     check_range(schema, x, unit, path, diagnostics);
-    return x;
+    return without_negative_zero(x);
   }
   if (!matches_any_type(schema, value)) {
     diagnostics.add(path,
@@ -171,7 +178,7 @@ json SchemaValidator::canonicalize(const json& schema_in, const json& value,
       return value.is_number_float() ? json(static_cast<std::int64_t>(x))
                                      : json(value.get<std::int64_t>());
     }
-    return value;
+    return without_negative_zero(value);
   }
   if (value.is_array()) {
     if (schema.contains("minItems") && value.size() < schema["minItems"].get<std::size_t>()) {

@@ -102,6 +102,24 @@ TEST(Plan, ChangingShearVelocityKeepsPackAndConsolidation) {
   }
 }
 
+// Keys follow the physics, not its spelling: -0, "-0 N/m" and 0 are one rigid drive.
+TEST(Plan, EqualValuesSpelledDifferentlyGiveTheSameKeys) {
+  const auto keys_with = [](const std::string& field, const json& value) {
+    json d = testing::small_experiment();
+    d["base"]["shear"]["drive_stiffness"] = field == "drive_stiffness" ? value : json(0);
+    d["base"]["material"]["friction"] = field == "friction" ? value : json(0.5);
+    const Plan plan = build_plan(experiment::parse_experiment(d.dump(), "a"), "v1");
+    std::vector<std::string> keys;
+    for (const auto& s : plan.stages()) keys.push_back(s.key);
+    return keys;
+  };
+  const auto zero = keys_with("drive_stiffness", 0);
+  EXPECT_EQ(keys_with("drive_stiffness", -0.0), zero);
+  EXPECT_EQ(keys_with("drive_stiffness", "-0 N/m"), zero);
+  EXPECT_EQ(keys_with("friction", -0.0), keys_with("friction", 0.0));
+  EXPECT_NE(keys_with("friction", 0.9), zero);
+}
+
 TEST(Plan, ConsolidationFrictionChangesConsolidationOnAndOnlyWhenGiven) {
   // Absent, it is not in the stage parameters (the keys of existing workdirs stay valid).
   json d = testing::small_experiment();
