@@ -115,9 +115,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     const auto artifact_check = options->verify ? stages::ArtifactCheck::every_byte
                                                 : stages::ArtifactCheck::unchanged_files_trusted;
     if (options->dry_run) {
-      fmt::print("{}", exec::format_explanation(
-                           plan, experiment,
-                           exec::explain_plan(plan, experiment, workdir, version, artifact_check)));
+      fmt::print(
+          "{}", exec::format_explanation(
+                    plan, experiment,
+                    exec::explain_plan(plan, experiment, workdir, version, artifact_check, rerun)));
       exit_code = kOk;
       return;
     }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+
 #include "dag/plan_format.hpp"
 #include "exec/snapshot_pruning.hpp"
 #include "stages/manifest.hpp"
@@ -50,7 +52,8 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
                                            const experiment::Experiment& experiment,
                                            const Workdir& workdir,
                                            const std::string& physics_version,
-                                           stages::ArtifactCheck artifact_check) {
+                                           stages::ArtifactCheck artifact_check,
+                                           const std::vector<std::size_t>& rerun) {
   std::optional<store::ResultsStore> store;
   std::unordered_map<std::string, store::StageRecord> records;
   if (std::filesystem::exists(workdir.database())) {
@@ -62,6 +65,10 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const auto& stage = plan.stage(i);
     const auto dir = workdir.stage(stage.key);
+    if (std::find(rerun.begin(), rerun.end(), i) != rerun.end()) {
+      explanation.push_back({i, "run", "--rerun: recomputed from its start"});
+      continue;
+    }
     std::optional<Manifest> manifest;
     try {
       manifest = read_manifest(dir);

@@ -1,13 +1,14 @@
 #pragma once
 // `gsx run --dry-run`: for each stage, what a run would do and why - done (verified artifacts),
 // new, invalidated (and by which parameter, against the newest earlier version of the same
-// experiment in the workdir), or resumed. Reads the workdir, writes nothing.
+// experiment in the workdir), or resumed, or recomputed because `gsx run --rerun` names it or
+// one of its inputs (`rerun`, exec/stage_selection.hpp). Reads the workdir, writes nothing.
 #include <string>
 #include <vector>
 
 #include "dag/plan.hpp"
-#include "stages/artifact_check.hpp"
 #include "exec/workdir.hpp"
+#include "stages/artifact_check.hpp"
 
 namespace gsx::exec {
 
@@ -21,7 +22,8 @@ std::vector<StageExplanation> explain_plan(const dag::Plan& plan,
                                            const experiment::Experiment& experiment,
                                            const Workdir& workdir,
                                            const std::string& physics_version,
-                                           stages::ArtifactCheck artifact_check);
+                                           stages::ArtifactCheck artifact_check,
+                                           const std::vector<std::size_t>& rerun = {});
 std::string format_explanation(const dag::Plan& plan, const experiment::Experiment& experiment,
                                const std::vector<StageExplanation>& explanation);
 

@@ -226,6 +226,11 @@ TEST_F(Executor, AStageWhoseOutputCannotBeIngestedFailsAloneAndRerunRecomputesIt
   EXPECT_NE(status.output.find("--rerun " + key), std::string::npos) << status.output;
   const auto unknown = run(w, {"--rerun", "ffffffffff"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  // The dry run says what the run will do: the stage and its dependants, from their start.
+  const auto dry = run(w, {"--rerun", key, "--dry-run"});
+  ASSERT_EQ(dry.exit_code, 0) << dry.output;
+  EXPECT_NE(dry.output.find(key + "  shear       shear/"), std::string::npos) << dry.output;
+  EXPECT_NE(dry.output.find("--rerun: recomputed from its start"), std::string::npos);
   const auto rerun = run(w, {"--rerun", key});
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_NE(rerun.output.find("rerun: "), std::string::npos) << rerun.output;
