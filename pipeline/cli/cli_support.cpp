@@ -5,10 +5,12 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string_view>
 
 #include "cli/commands.hpp"
+#include "experiment/units.hpp"
 #include "util/environment_error.hpp"
 
 namespace gsx::cli {
@@ -89,6 +91,29 @@ void remember_command_line(int argc, char** argv) {
 
 std::string joined_command_line() {
   return command_line_storage();
+}
+
+double quantity_option(const std::string& text, const char* option, const char* unit) {
+  std::string reason;
+  const auto value = experiment::parse_quantity(text, unit, reason);
+  if (!value || !std::isfinite(*value) || !(*value > 0)) {
+    throw UserError(fmt::format("{} \"{}\": {}", option, text,
+                                value ? std::string("must be finite and > 0") : reason),
+                    kUsage);
+  }
+  return *value;
+}
+
+CLI::Validator finite_at_least(double minimum) {
+  return CLI::Validator(
+      [minimum](const std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < minimum) {
+          return fmt::format("must be a finite number >= {:g} (got \"{}\")", minimum, text);
+        }
+        return {};
+      },
+      fmt::format("FINITE >= {:g}", minimum));
 }
 
 }  // namespace gsx::cli

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers the subcommands share: reading an experiment with its diagnostics mapped to a UserError,
 // the default workdir, logging.
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 
@@ -18,6 +19,13 @@ std::filesystem::path default_workdir(const experiment::Experiment& experiment);
 void set_up_logging(const std::filesystem::path& log_file = {});
 enum class LogVerbosity { from_environment, verbose, quiet };
 void set_log_verbosity(LogVerbosity verbosity);
+// A quantity given on the command line ("500 kPa", or a number in `unit`), read as the JSON's
+// quantities are (experiment/units.hpp): it must be finite and > 0, else UserError (kUsage)
+// naming the option.
+double quantity_option(const std::string& text, const char* option, const char* unit);
+// A number option that must be finite and at least `minimum`; CLI11's own number checks let NaN
+// and infinities through (every comparison with NaN is false).
+CLI::Validator finite_at_least(double minimum);
 // Whole command line, for provenance.
 std::string joined_command_line();
 void remember_command_line(int argc, char** argv);

@@ -8,9 +8,11 @@
 #include <gsx/dem/world.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "exec/workdir.hpp"
 #include "experiment/continuation.hpp"
+#include "experiment/physics_checks.hpp"
 #include "layer/layer_config.hpp"
 #include "liggghts/layer_export.hpp"
 #include "store/results_store.hpp"
@@ -23,7 +25,7 @@ struct ExportArguments {
   std::string workdir = "runs/quickstart";
   std::string run;
   std::string out;
-  double displacement = 0;  // m of shear; 0: the run's shear.displacement
+  std::string displacement;  // of shear, e.g. "0.5 mm"; empty: the run's shear.displacement
 };
 
 void export_liggghts(const ExportArguments& args) {
@@ -33,6 +35,11 @@ void export_liggghts(const ExportArguments& args) {
   std::string stage_key;
   std::string role;
   {
+    if (!std::filesystem::exists(workdir.database())) {
+      throw UserError("no results database at " + workdir.database().string() +
+                          ": not a workdir, or gsx run has not run there",
+                      kBadInput);
+    }
     auto store =
         store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir));
     // The run's newest version (the experiment run last that has it).
@@ -69,7 +76,18 @@ void export_liggghts(const ExportArguments& args) {
   // What the run shears at from there: a continued run's continuation.
   const nlohmann::json sheared = experiment::sheared_configuration(config);
   const layer::LayerConfig c = layer::layer_config(sheared);
-  const double displacement = args.displacement > 0 ? args.displacement : c.displacement;
+  const double displacement = args.displacement.empty()
+                                  ? c.displacement
+                                  : quantity_option(args.displacement, "--displacement", "m");
+  const double steps = displacement / c.shear.velocity / layer.world().params().timestep;
+  if (!(steps <= experiment::kMaxShearSteps)) {
+    throw UserError(
+        fmt::format("--displacement \"{}\": the shear would take {:.1e} steps of {:g} s "
+                    "(more than {:.0e})",
+                    args.displacement, steps, layer.world().params().timestep,
+                    experiment::kMaxShearSteps),
+        kUsage);
+  }
   liggghts::LayerExportOptions options;
   options.shear_velocity = c.shear.velocity;
   options.snapshot_interval = c.shear.snapshot_interval;
@@ -102,10 +120,9 @@ void add_export_command(CLI::App& app, int& exit_code) {
   liggghts->add_option("--run", args->run,
                        "Run label (default: the first of the newest experiment)");
   liggghts->add_option("--out", args->out, "Output directory")->required();
-  liggghts
-      ->add_option("--displacement", args->displacement,
-                   "Shear displacement of the LIGGGHTS run, m (default: the run's)")
-      ->check(CLI::PositiveNumber);
+  liggghts->add_option("--displacement", args->displacement,
+                       "Shear displacement of the LIGGGHTS run, e.g. \"0.5 mm\" or a number in m "
+                       "(default: the run's)");
   liggghts->callback([args, &exit_code] {
     export_liggghts(*args);
     exit_code = kOk;

@@ -62,17 +62,6 @@ struct ImportedRunSummary {
   double snapshot_interval = 0;
 };
 
-double quantity_option(const std::string& text, const char* option, const char* unit) {
-  std::string reason;
-  const auto value = experiment::parse_quantity(text, unit, reason);
-  if (!value || !(*value > 0)) {
-    throw UserError(
-        fmt::format("{} \"{}\": {}", option, text, value ? std::string("must be > 0") : reason),
-        kUsage);
-  }
-  return *value;
-}
-
 // Converts every shared timestep (as the import stage will) to check the files and measure the
 // run. `applied_stress` and `drive_velocity` only scale mu and I, which are not used here.
 ImportedRunSummary read_run(const ImportArguments& args, const liggghts::DumpLayerOptions& options,

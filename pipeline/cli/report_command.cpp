@@ -2,6 +2,7 @@
 // with DIR/figures/index.html (report/report_page.hpp).
 #include <fmt/format.h>
 
+#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "exec/workdir.hpp"
 #include "report/report_page.hpp"
@@ -36,6 +37,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
   command
       ->add_option("--after-strain", options->after_strain,
                    "Figs. 5-7: leave out the shear before this strain (the transient)")
+      ->check(finite_at_least(0.0))
       ->capture_default_str();
   command->callback([options, &exit_code] {
     const exec::Workdir workdir{options->workdir};

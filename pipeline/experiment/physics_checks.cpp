@@ -20,7 +20,6 @@ constexpr double kMaxGridCells = 1e8;
 // Hertz's law (eqs. 3-4) is for overlaps small against the radius.
 constexpr double kMaxOverlapFraction = 0.25;
 // Steps of the shear alone: about 100 times those of the paper's full-size runs (~1e8 per mm).
-constexpr double kMaxShearSteps = 1e11;
 
 }  // namespace
 

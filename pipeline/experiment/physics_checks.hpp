@@ -5,6 +5,9 @@
 
 namespace gsx::experiment {
 
+// The most steps a run's shear may take (the paper's full-size runs take about 1e8 per mm).
+inline constexpr double kMaxShearSteps = 1e11;
+
 // Errors go to `errors`, doubts that do not stop a run (the inertial number) to `warnings`.
 void check_run_physics(const RunSpec& run, Diagnostics& errors, Diagnostics& warnings);
 

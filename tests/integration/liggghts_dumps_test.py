@@ -283,6 +283,45 @@ def liggghts_or_skip() -> None:
         raise unittest.SkipTest("liggghts is not on PATH")
 
 
+class ExportAndReportOptions(unittest.TestCase):
+    """Numbers on the command line are checked as the JSON's are: refused, exit 2, nothing written."""
+
+    def setUp(self) -> None:
+        self.gsx = os.environ.get("GSX_BINARY")
+        workdir = os.environ.get("GSX_LAYER_WORKDIR")
+        if not self.gsx or not workdir:
+            self.skipTest("GSX_BINARY and GSX_LAYER_WORKDIR are not both set")
+        self.workdir = workdir
+        self.tmp = tempfile.TemporaryDirectory(prefix="gsx_options_")
+        self.addCleanup(self.tmp.cleanup)
+
+    def gsx_run(self, *args: str) -> subprocess.CompletedProcess:
+        return subprocess.run([self.gsx, *args], capture_output=True, text=True)
+
+    def test_bad_numbers_are_refused_naming_the_option(self) -> None:
+        out = Path(self.tmp.name) / "out"
+        for value, reason in (("1e300", "steps"), ("nan", "not a finite number"),
+                              ("-1 mm", "must be finite and > 0"), ("3 kg", "")):
+            result = self.gsx_run("export", "liggghts", "-w", self.workdir, "--out", str(out),
+                                  "--displacement", value)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertIn("--displacement", result.stderr)
+            self.assertIn(reason, result.stderr)
+            self.assertFalse(out.exists())
+        for value in ("nan", "inf", "-0.1"):
+            result = self.gsx_run("report", "-w", self.workdir, "-o", str(out),
+                                  "--after-strain", value)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertIn("--after-strain", result.stderr)
+            self.assertFalse(out.exists())
+
+    def test_a_missing_workdir_is_named_not_an_internal_error(self) -> None:
+        missing = str(Path(self.tmp.name) / "nowhere")
+        result = self.gsx_run("export", "liggghts", "-w", missing, "--out", self.tmp.name)
+        self.assertEqual(result.returncode, 3, result.stderr)
+        self.assertIn("no results database at", result.stderr)
+
+
 class ExportedLayer(unittest.TestCase):
     """The same consolidated layer sheared by gsx (in the workdir) and by LIGGGHTS (exported)."""
 
