@@ -51,6 +51,18 @@ void add_report_command(CLI::App& app, int& exit_code) {
         if (!newest.step()) throw UserError("no experiment recorded in " + options->workdir);
         name = newest.column_text(0);
       }
+      // Checked before anything is written: the page of an unknown experiment would replace a
+      // good one with an empty one.
+      auto known = store.database().prepare("SELECT 1 FROM experiments WHERE name = ?1");
+      known.bind(1, name);
+      if (!known.step()) {
+        auto names = store.database().prepare(
+            "SELECT group_concat(name, ', ') FROM (SELECT DISTINCT name FROM experiments)");
+        names.step();
+        throw UserError(fmt::format("--experiment {}: no such experiment in {} (it holds: {})",
+                                    name, options->workdir, names.column_text(0)),
+                        kBadInput);
+      }
       const std::filesystem::path out =
           options->output.empty() ? workdir.figures() : std::filesystem::path(options->output);
       const report::ReportResult result =

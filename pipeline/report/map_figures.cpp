@@ -7,6 +7,7 @@
 
 #include "report/paper_figures.hpp"
 #include "report/run_figures.hpp"
+#include "util/sha256.hpp"
 #include "util/tsv.hpp"
 
 namespace gsx::report {
@@ -67,10 +68,27 @@ std::optional<Grains> load_grains(store::Database& db, const FigureQuery& files,
       problem = "its particle file " + file.string() + " is missing";
       return std::nullopt;
     }
-    const util::TsvTable t = util::read_tsv(file);
-    const auto x = t.numbers("x"), y = t.numbers("y"), z = t.numbers("z"),
-               radius = t.numbers("radius"), b = t.numbers("b"), pe = t.numbers("pe"),
-               zc = t.numbers("z_contacts");
+    // A file cut at a row boundary still parses: only its hash tells it from the one analysed.
+    if (util::sha256_file(file) != rows.texts("sha256")[i]) {
+      problem = "its particle file " + file.string() +
+                " does not match the SHA-256 its analyze stage recorded (damaged or cut short; "
+                "gsx run recomputes it)";
+      return std::nullopt;
+    }
+    std::vector<double> x, y, z, radius, b, pe, zc;
+    try {
+      const util::TsvTable t = util::read_tsv(file);
+      x = t.numbers("x"), y = t.numbers("y"), z = t.numbers("z"), radius = t.numbers("radius"),
+      b = t.numbers("b"), pe = t.numbers("pe"), zc = t.numbers("z_contacts");
+    } catch (const std::exception& e) {
+      problem = "its particle file " + file.string() + " cannot be read: " + e.what();
+      return std::nullopt;
+    }
+    if (z.size() != static_cast<std::size_t>(rows.numbers("particles")[i])) {
+      problem = fmt::format("its particle file {} holds {} grains, its analyze stage wrote {}",
+                            file.string(), z.size(), rows.numbers("particles")[i]);
+      return std::nullopt;
+    }
     if (z.empty()) {
       problem = "its particle file " + file.string() + " has no grains";
       return std::nullopt;

@@ -48,11 +48,20 @@ PaperFigures paper_figures(store::Database& db, const std::string& experiment,
     out.missing.push_back({"all", "experiment " + experiment + " has no runs in the database"});
     return out;
   }
-  time_figures(db, experiment, runs, options, out);
-  map_figures(db, experiment, runs, workdir, options, out);
-  sample_figures(db, experiment, runs, options, out);
-  claims_figures(db, experiment, runs, out);
-  drive_figures(db, experiment, out);
+  // Each group alone: data one of them cannot use (a NULL or a text where a figure needs a
+  // number) fails that group, named, and the others are drawn.
+  const auto drawn = [&](const char* group, const auto& draw) {
+    try {
+      draw();
+    } catch (const std::exception& e) {
+      out.missing.push_back({group, std::string("not drawn: ") + e.what()});
+    }
+  };
+  drawn("fig2-4 (time series)", [&] { time_figures(db, experiment, runs, options, out); });
+  drawn("fig5-6 (maps)", [&] { map_figures(db, experiment, runs, workdir, options, out); });
+  drawn("fig7 (samples)", [&] { sample_figures(db, experiment, runs, options, out); });
+  drawn("claims", [&] { claims_figures(db, experiment, runs, out); });
+  drawn("drive", [&] { drive_figures(db, experiment, out); });
   return out;
 }
 

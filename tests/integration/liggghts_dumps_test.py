@@ -315,6 +315,13 @@ class ExportAndReportOptions(unittest.TestCase):
             self.assertIn("--after-strain", result.stderr)
             self.assertFalse(out.exists())
 
+    def test_an_unknown_experiment_writes_no_page(self) -> None:
+        out = Path(self.tmp.name) / "figures"
+        result = self.gsx_run("report", "-w", self.workdir, "-o", str(out), "--experiment", "nope")
+        self.assertEqual(result.returncode, 3, result.stderr)
+        self.assertIn("--experiment nope: no such experiment", result.stderr)
+        self.assertFalse(out.exists())
+
     def test_a_missing_workdir_is_named_not_an_internal_error(self) -> None:
         missing = str(Path(self.tmp.name) / "nowhere")
         result = self.gsx_run("export", "liggghts", "-w", missing, "--out", self.tmp.name)

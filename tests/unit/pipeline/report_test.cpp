@@ -14,6 +14,7 @@
 #include "report/report_page.hpp"
 #include "store/results_store.hpp"
 #include "util/atomic_file.hpp"
+#include "util/sha256.hpp"
 
 namespace gsx::report {
 namespace {
@@ -90,8 +91,8 @@ class Report : public ::testing::Test {
       util::write_file_atomically(particles / fmt::format("snapshot_{:06d}.tsv", k), rows);
       db.execute(
           fmt::format("INSERT INTO particle_snapshots VALUES ('analyze{}', {}, "
-                      "'particles/snapshot_{:06d}.tsv', 'x', {})",
-                      r, k, k, kGrains));
+                      "'particles/snapshot_{:06d}.tsv', '{}', {})",
+                      r, k, k, util::sha256_hex(rows), kGrains));
     }
     for (int e = 0; e < 5; ++e) {
       const double start = 1e-4 * (36 + 40 * e), end = start + 3e-4;
@@ -206,6 +207,63 @@ TEST_F(Report, NamesTheRunWhoseDataIsMissingAndDrawsTheOthers) {
   const std::set<std::string> names = drawn(r);
   EXPECT_TRUE(names.contains("fig5_I"));
   EXPECT_TRUE(names.contains("fig2ab_III"));
+}
+
+// A particle file cut at a row boundary still parses; its SHA-256 names it, and its figure alone
+// is not drawn.
+TEST_F(Report, AParticleFileCutShortFailsItsFigureAloneNamed) {
+  for (const auto& entry : fs::directory_iterator(root / "stages" / "analyze2" / "particles")) {
+    const std::string text = util::read_text_file(entry.path());
+    util::write_file_atomically(entry.path(), text.substr(0, text.find('\n', text.size() / 2) + 1));
+  }
+  const ReportResult r = report();
+  bool named = false;
+  for (const auto& p : r.missing) {
+    named = named || (p.figure == "fig5_II" && p.message.find("SHA-256") != std::string::npos);
+  }
+  EXPECT_TRUE(named);
+  const std::set<std::string> names = drawn(r);
+  EXPECT_FALSE(names.contains("fig5_II"));
+  EXPECT_TRUE(names.contains("fig5_I"));
+}
+
+// A particle file cut mid-row, or with text where a number goes, fails its figure alone, named.
+TEST_F(Report, AParticleFileThatCannotBeReadFailsItsFigureAloneNamed) {
+  auto store = store::ResultsStore::open_for_writing(root / "gsx.sqlite");
+  for (const auto& entry : fs::directory_iterator(root / "stages" / "analyze3" / "particles")) {
+    std::string text = util::read_text_file(entry.path());
+    text = text.substr(0, text.size() / 2) + "\tnan?\n";
+    util::write_file_atomically(entry.path(), text);
+    store.database().execute(fmt::format(
+        "UPDATE particle_snapshots SET sha256 = '{}' WHERE stage_key = 'analyze3' AND path = "
+        "'particles/{}'",
+        util::sha256_hex(text), entry.path().filename().string()));
+  }
+  const ReportResult r = report();
+  bool named = false;
+  for (const auto& p : r.missing) {
+    named =
+        named || (p.figure == "fig5_III" && p.message.find("cannot be read") != std::string::npos);
+  }
+  EXPECT_TRUE(named);
+  EXPECT_TRUE(drawn(r).contains("fig5_I"));
+}
+
+// A table one group of figures needs and the database lacks (an older or damaged database)
+// fails that group, named; the others are drawn.
+TEST_F(Report, ATableMissingFailsItsFiguresAloneNamed) {
+  store::ResultsStore::open_for_writing(root / "gsx.sqlite")
+      .database()
+      .execute("DROP TABLE precursor_skill");
+  const ReportResult r = report();
+  bool named = false;
+  for (const auto& p : r.missing) {
+    named =
+        named || (p.figure == "claims" && p.message.find("precursor_skill") != std::string::npos);
+  }
+  EXPECT_TRUE(named);
+  EXPECT_TRUE(drawn(r).contains("fig5_I"));
+  EXPECT_TRUE(drawn(r).contains("fig2ab_I"));
 }
 
 // Runs that differ in drive velocity (a velocity-step series) get the claims statistics against
