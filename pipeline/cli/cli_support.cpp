@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "experiment/units.hpp"
+#include "store/results_store.hpp"
 #include "util/environment_error.hpp"
 
 namespace gsx::cli {
@@ -114,6 +115,16 @@ CLI::Validator finite_at_least(double minimum) {
         return {};
       },
       fmt::format("FINITE >= {:g}", minimum));
+}
+
+std::optional<std::string> recorded_origin(const exec::Workdir& workdir, const std::string& name) {
+  if (!std::filesystem::exists(workdir.database())) return std::nullopt;
+  try {
+    return store::ResultsStore::open_read_only(workdir.database(), !exec::workdir_in_use(workdir))
+        .experiment_origin(name);
+  } catch (const store::SqliteError&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace gsx::cli

@@ -3,8 +3,10 @@
 // the default workdir, logging.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "exec/workdir.hpp"
 #include "experiment/experiment.hpp"
 
 namespace gsx::cli {
@@ -26,6 +28,10 @@ double quantity_option(const std::string& text, const char* option, const char* 
 // A number option that must be finite and at least `minimum`; CLI11's own number checks let NaN
 // and infinities through (every comparison with NaN is false).
 CLI::Validator finite_at_least(double minimum);
+// Where the experiments named `name` in the workdir's store came from ("import" or "file",
+// store::ResultsStore::experiment_origin); std::nullopt when none, or when there is no database
+// or it cannot be read (gsx run sets a damaged one aside and rebuilds it).
+std::optional<std::string> recorded_origin(const exec::Workdir& workdir, const std::string& name);
 // Whole command line, for provenance.
 std::string joined_command_line();
 void remember_command_line(int argc, char** argv);

@@ -212,6 +212,12 @@ void import_liggghts(const ImportArguments& args, int& exit_code) {
   const exec::Workdir workdir{
       std::filesystem::absolute(args.workdir.empty() ? std::filesystem::path("runs") / args.name
                                                      : std::filesystem::path(args.workdir))};
+  if (recorded_origin(workdir, args.name) == "file") {
+    throw UserError(fmt::format("--name {}: {} holds a gsx experiment of that name (gsx run); "
+                                "give the import another --name",
+                                args.name, workdir.root.string()),
+                    kBadInput);
+  }
   std::filesystem::create_directories(workdir.root);
   set_up_logging(workdir.log_file());
   if (args.normal_stress.empty()) {

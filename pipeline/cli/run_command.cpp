@@ -112,6 +112,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
     } catch (const std::invalid_argument& e) {
       throw UserError(e.what(), kUsage);
     }
+    if (recorded_origin(workdir, experiment.name) == "import") {
+      throw UserError(fmt::format("experiment {}: {} holds a LIGGGHTS import of that name (gsx "
+                                  "import); rename the experiment or run it in another workdir",
+                                  experiment.name, workdir.root.string()),
+                      kBadInput);
+    }
     const auto artifact_check = options->verify ? stages::ArtifactCheck::every_byte
                                                 : stages::ArtifactCheck::unchanged_files_trusted;
     if (options->dry_run) {

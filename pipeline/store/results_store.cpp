@@ -135,6 +135,15 @@ ResultsStore ResultsStore::open_read_only(const std::filesystem::path& path, boo
   return ResultsStore(std::move(db));
 }
 
+std::optional<std::string> ResultsStore::experiment_origin(const std::string& name) {
+  Statement s = db_.prepare(
+      "SELECT max(source LIKE 'gsx import %') FROM experiments WHERE name = ?1 HAVING count(*) > "
+      "0");
+  s.bind(1, name);
+  if (!s.step()) return std::nullopt;
+  return s.column_int(0) != 0 ? "import" : "file";
+}
+
 std::int64_t ResultsStore::record_experiment(const experiment::Experiment& experiment,
                                              const std::string& now) {
   Statement upsert = db_.prepare(

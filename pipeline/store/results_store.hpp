@@ -53,6 +53,10 @@ class ResultsStore {
   Database& database() { return db_; }
 
   std::int64_t record_experiment(const experiment::Experiment& experiment, const std::string& now);
+  // Where the experiments named `name` came from: "import" (gsx import) or "file" (gsx run of an
+  // experiment file); std::nullopt when the store has none of that name. A name is one kind's
+  // in a workdir: status, report and the reader would show one in the other's place.
+  std::optional<std::string> experiment_origin(const std::string& name);
   // Inserts or updates each run; returns their run_ids in the experiment's order.
   std::vector<std::int64_t> record_runs(std::int64_t experiment_id,
                                         const experiment::Experiment& experiment);

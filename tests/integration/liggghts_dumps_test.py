@@ -239,6 +239,34 @@ class LiggghtsDumps(unittest.TestCase):
             self.assertEqual(db.execute("SELECT stage_key, finished_at FROM stages").fetchall(),
                              finished)
 
+    def test_a_name_is_one_kinds_in_a_workdir(self) -> None:
+        """An import named as a gsx experiment of the workdir, or the reverse, is refused."""
+        material = f"{YOUNGS},{POISSON},{DENSITY}"
+        imported = self.dir / "named"
+        self.assertEqual(self.import_run(imported, "--liggghts-input", str(INPUT), "--material",
+                                         material, "--name", "settled").returncode, 0)
+        experiment = json.loads((HERE / "tiny_layer.json").read_text())
+        experiment["name"] = "settled"
+        experiment_file = self.dir / "settled.json"
+        experiment_file.write_text(json.dumps(experiment))
+        before = sorted(p.name for p in (imported / "stages").iterdir())
+        run = subprocess.run([self.gsx, "run", str(experiment_file), "-w", str(imported)],
+                             capture_output=True, text=True)
+        self.assertEqual(run.returncode, 3, run.stderr)
+        self.assertIn("holds a LIGGGHTS import of that name", run.stderr)
+        self.assertEqual(sorted(p.name for p in (imported / "stages").iterdir()), before)
+        # The reverse: a workdir whose store holds the gsx experiment "tiny".
+        ran = self.dir / "ran"
+        ran.mkdir()
+        with sqlite3.connect(ran / "gsx.sqlite") as db:
+            db.execute("CREATE TABLE experiments (name TEXT, source TEXT)")
+            db.execute("INSERT INTO experiments VALUES ('tiny', 'tiny_layer.json')")
+        result = self.import_run(ran, "--liggghts-input", str(INPUT), "--material", material,
+                                 "--name", "tiny")
+        self.assertEqual(result.returncode, 3, result.stderr)
+        self.assertIn("--name tiny:", result.stderr)
+        self.assertEqual(sorted(p.name for p in ran.iterdir()), ["gsx.sqlite"])
+
     def test_an_import_without_what_a_layer_needs_is_refused_writing_nothing(self) -> None:
         workdir = self.dir / "refused_import"
         material = f"{YOUNGS},{POISSON},{DENSITY}"
