@@ -59,10 +59,10 @@ class Orchestrator {
   // Takes the workdir's lock (throws WorkdirLocked), records experiment, runs and plan in the
   // store, removes the directories of the stages in `rerun` (exec/stage_selection.hpp) and
   // reconciles every stage with its directory.
-  Orchestrator(const experiment::Experiment& experiment, const dag::Plan& plan,
-               const Workdir& workdir, std::string physics_version, int retries,
-               const std::vector<std::size_t>& rerun = {},
-               stages::ArtifactCheck artifact_check = stages::ArtifactCheck::unchanged_files_trusted);
+  Orchestrator(
+      const experiment::Experiment& experiment, const dag::Plan& plan, const Workdir& workdir,
+      std::string physics_version, int retries, const std::vector<std::size_t>& rerun = {},
+      stages::ArtifactCheck artifact_check = stages::ArtifactCheck::unchanged_files_trusted);
 
   const dag::Plan& plan() const { return plan_; }
   const experiment::Experiment& experiment() const { return experiment_; }

@@ -19,7 +19,7 @@ std::int64_t nanoseconds(const timespec& t) {
 
 // The file's stamp without its hash; std::nullopt when it is not a regular file.
 std::optional<FileStamp> stat_stamp(const std::filesystem::path& path) {
-  struct stat status{};
+  struct stat status {};
   if (::stat(path.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) return std::nullopt;
   return FileStamp{static_cast<std::uint64_t>(status.st_size),
                    static_cast<std::uint64_t>(status.st_ino), nanoseconds(status.st_mtim),
@@ -78,8 +78,11 @@ void record_artifact_stamps(const std::filesystem::path& stage_dir,
   for (const auto& [name, stamp] : stamps) all[name] = stamp;
   json document = json::object();
   for (const auto& [name, s] : all) {
-    document[name] = {{"sha256", s.sha256},     {"bytes", s.bytes},      {"inode", s.inode},
-                      {"mtime_ns", s.mtime_ns}, {"ctime_ns", s.ctime_ns}};
+    document[name] = {{"sha256", s.sha256},
+                      {"bytes", s.bytes},
+                      {"inode", s.inode},
+                      {"mtime_ns", s.mtime_ns},
+                      {"ctime_ns", s.ctime_ns}};
   }
   util::write_file_atomically(stage_dir / kArtifactStampsFile, document.dump(1) + "\n");
 }

@@ -43,7 +43,8 @@ TEST_F(ArtifactCheckTest, HashesUnstampedFilesAndOffersTheirStamps) {
   ASSERT_EQ(result.newly_hashed.size(), 2u);
   EXPECT_EQ(result.newly_hashed.at("a.txt").sha256, util::sha256_hex("hello"));
   record_artifact_stamps(dir_, result.newly_hashed);
-  EXPECT_TRUE(check_artifacts(dir_, manifest_, Check::unchanged_files_trusted).newly_hashed.empty());
+  EXPECT_TRUE(
+      check_artifacts(dir_, manifest_, Check::unchanged_files_trusted).newly_hashed.empty());
   EXPECT_EQ(check_artifacts(dir_, manifest_, Check::every_byte).newly_hashed.size(), 2u);
 }
 
