@@ -96,12 +96,16 @@ ImportedRunSummary read_run(const ImportArguments& args, const liggghts::DumpLay
   return run;
 }
 
-// The file's SHA-256, with a copy of it kept as W/imports/<sha256>.dump (written once, whole).
+// The file's SHA-256, with a copy of it kept as W/imports/<sha256>.dump (written whole; a copy
+// that no longer matches its name, damaged since, is replaced from the source).
 json import_file(const exec::Workdir& workdir, const std::string& source) {
   const std::string sha = util::sha256_file(source);
   const std::filesystem::path relative = std::filesystem::path("imports") / (sha + ".dump");
   const auto copy = workdir.root / relative;
-  if (!std::filesystem::exists(copy)) {
+  const bool damaged = std::filesystem::exists(copy) && util::sha256_file(copy) != sha;
+  if (damaged)
+    spdlog::warn("{} no longer matches its SHA-256: copied again from {}", copy.string(), source);
+  if (!std::filesystem::exists(copy) || damaged) {
     std::filesystem::create_directories(copy.parent_path());
     const auto temporary = copy.parent_path() / (".tmp." + sha);
     try {

@@ -29,7 +29,9 @@ std::filesystem::path imported_file(const StageContext& context, const json& fil
   const std::string found = util::sha256_file(path);
   if (found != expected) {
     throw std::runtime_error(
-        fmt::format("{} has SHA-256 {}, not the {} it was imported with: import the run again",
+        fmt::format("{} has SHA-256 {}, not the {} it was imported with: run the same gsx import "
+                    "liggghts again, which copies it again from its source (the files named in "
+                    "experiments.source)",
                     path.string(), found, expected));
   }
   return path;

@@ -238,6 +238,15 @@ class LiggghtsDumps(unittest.TestCase):
         with sqlite3.connect(f"file:{workdir / 'gsx.sqlite'}?immutable=1", uri=True) as db:
             self.assertEqual(db.execute("SELECT stage_key, finished_at FROM stages").fetchall(),
                              finished)
+        # A copy damaged since is replaced from its source by the same command.
+        sha = hashlib.sha256((self.dir / "atoms.dump").read_bytes()).hexdigest()
+        copy = workdir / "imports" / f"{sha}.dump"
+        copy.write_bytes(copy.read_bytes()[:-10])
+        repaired = self.import_run(workdir, "--liggghts-input", str(INPUT), "--material", material,
+                                   "--name", "settled", "--label", "lid")
+        self.assertEqual(repaired.returncode, 0, repaired.stdout + repaired.stderr)
+        self.assertIn("copied again from", repaired.stderr)
+        self.assertEqual(hashlib.sha256(copy.read_bytes()).hexdigest(), sha)
 
     def test_a_name_is_one_kinds_in_a_workdir(self) -> None:
         """An import named as a gsx experiment of the workdir, or the reverse, is refused."""
