@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <deque>
 #include <fstream>
+#include <set>
 
 #include "dag/plan_format.hpp"
 #include "exec/snapshot_pruning.hpp"
 #include "exec/worker.hpp"
+#include "report/run_figures.hpp"
 #include "stages/manifest.hpp"
 #include "stages/stage_context.hpp"
 #include "util/atomic_file.hpp"
@@ -27,17 +29,30 @@ const Workdir& with_stage_directory(const Workdir& workdir) {
 }
 
 // The report stage's figures to W/figures/ and its .pvd collections to W/vtk/ (their paths are
-// relative to W/vtk/).
-void copy_figures(const std::filesystem::path& stage_dir, const Manifest& manifest,
-                  const Workdir& workdir) {
+// relative to W/vtk/), by every gsx run, so that one deleted comes back. A run of the experiment
+// whose report has no .pvd (its VTK output turned off) loses the one W/vtk/ holds, which would
+// play an earlier version of the run.
+void publish_report_outputs(const std::filesystem::path& stage_dir, const Manifest& manifest,
+                            const Workdir& workdir, const experiment::Experiment& experiment) {
+  std::set<std::filesystem::path> collections;
   for (const auto& artifact : manifest.artifacts) {
     const auto extension = std::filesystem::path(artifact.path).extension();
     const bool figure = extension == ".svg" || extension == ".png";
     if (!figure && extension != ".pvd") continue;
-    const auto to = figure ? workdir.figures() : workdir.vtk();
-    std::filesystem::create_directories(to);
-    util::write_file_atomically(to / std::filesystem::path(artifact.path).filename(),
-                                util::read_text_file(stage_dir / artifact.path));
+    const auto to = (figure ? workdir.figures() : workdir.vtk()) /
+                    std::filesystem::path(artifact.path).filename();
+    if (!figure) collections.insert(to);
+    const std::string content = util::read_text_file(stage_dir / artifact.path);
+    if (std::filesystem::exists(to) && util::read_text_file(to) == content) continue;
+    std::filesystem::create_directories(to.parent_path());
+    util::write_file_atomically(to, content);
+  }
+  for (const auto& run : experiment.runs) {
+    const auto stale = workdir.vtk() / (report::file_safe(run.label) + ".pvd");
+    if (!collections.contains(stale) && std::filesystem::remove(stale)) {
+      spdlog::info("removed {}: run {} has no VTK files in this version", stale.string(),
+                   run.label);
+    }
   }
 }
 
@@ -126,6 +141,13 @@ void Orchestrator::reconcile() {
       const auto& damaged = check.damaged;
       if (damaged.empty()) {
         stages::record_artifact_stamps(dir, check.newly_hashed);
+        if (record.status == StageStatus::done && stage.kind == dag::StageKind::report) {
+          try {
+            publish_report_outputs(dir, *manifest, workdir_, experiment_);
+          } catch (const std::exception& e) {
+            spdlog::warn("could not copy the report's figures and .pvd files: {}", e.what());
+          }
+        }
         if (record.status == StageStatus::done || ingest(i, *manifest)) {
           slots_[i].state = StageStatus::done;
         } else {
@@ -194,7 +216,9 @@ bool Orchestrator::ingest(std::size_t index, const stages::Manifest& manifest) {
   const auto dir = stage_dir(index);
   try {
     const std::size_t rows = store_.ingest(dir, manifest, experiment_, seed_of(index));
-    if (stage.kind == dag::StageKind::report) copy_figures(dir, manifest, workdir_);
+    if (stage.kind == dag::StageKind::report) {
+      publish_report_outputs(dir, manifest, workdir_, experiment_);
+    }
     spdlog::info("done: {} in {:.1f} s ({} rows)", stage_name(index), manifest.worker.wall_seconds,
                  rows);
     return true;

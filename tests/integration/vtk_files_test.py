@@ -13,6 +13,7 @@ floats, so values are compared to 32-bit precision; times (Float64, and the .pvd
 import csv
 import json
 import os
+import shutil
 import sqlite3
 import subprocess
 import tempfile
@@ -187,6 +188,32 @@ class LayerWorkdir(unittest.TestCase):
                 self.assertEqual(float(t), time)
                 self.assertTrue(file.exists(), file)
             self.assertEqual(arrays(read_polydata(written[0][1]).GetFieldData())["TIME"][0], time)
+
+    def test_the_collection_comes_back_when_deleted_and_goes_when_the_run_has_no_vtk(self) -> None:
+        gsx = os.environ.get("GSX_BINARY")
+        if not gsx:
+            self.skipTest("GSX_BINARY is not set")
+        with tempfile.TemporaryDirectory(prefix="gsx_pvd_") as tmp:
+            copy = Path(tmp) / "w"
+            shutil.copytree(self.workdir, copy)
+            experiment = json.loads(
+                (Path(__file__).resolve().parent / "tiny_layer.json").read_text())
+            experiment_file = Path(tmp) / "tiny.json"
+            experiment_file.write_text(json.dumps(experiment))
+            (copy / "vtk" / "base.pvd").unlink()
+            run = subprocess.run([gsx, "run", str(experiment_file), "-w", str(copy)],
+                                 capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertEqual((copy / "vtk" / "base.pvd").read_text(),
+                             (self.workdir / "vtk" / "base.pvd").read_text())
+            # The same run without VTK files: the collection would play the earlier version.
+            experiment["base"]["outputs"]["vtk"] = False
+            experiment_file.write_text(json.dumps(experiment))
+            run = subprocess.run([gsx, "run", str(experiment_file), "-w", str(copy)],
+                                 capture_output=True, text=True)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertFalse((copy / "vtk" / "base.pvd").exists())
+            self.assertIn("has no VTK files in this version", run.stderr)
 
     def test_particles_carry_b_z_and_pe_of_the_analyze_stage(self) -> None:
         datasets = collection(self.workdir / "vtk" / "base.pvd")
