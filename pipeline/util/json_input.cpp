@@ -9,36 +9,15 @@
 namespace gsx::util {
 namespace {
 
-// The deepest nesting of arrays and objects, outside strings; throws past the limit.
-void check_depth(std::string_view text) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) {
-        throw JsonInputError(
-            fmt::format("nested deeper than {} levels (at byte {})", kMaxJsonDepth, i));
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-}
-
-// Finds the first key given twice in one object, with its JSON pointer, reading the text as SAX
-// events (the document itself is parsed afterwards; a syntax error is reported by that parse).
-class RepeatedKeyFinder : public nlohmann::json_sax<nlohmann::json> {
+// Reads the text as SAX events (nlohmann's SAX parser keeps its own stack: it does not recurse)
+// and stops at the first problem, with the JSON pointer of the value at fault: nesting past the
+// limit, a key given twice in one object, a syntax error, a number beyond a double's range. The
+// document itself is parsed afterwards, once none was found.
+class UserJsonChecker : public nlohmann::json_sax<nlohmann::json> {
  public:
-  const std::string& repeated() const { return repeated_; }
+  bool found() const { return !reason_.empty(); }
+  const std::string& reason() const { return reason_; }
+  const std::string& where() const { return where_; }
 
   bool null() override { return element(); }
   bool boolean(bool) override { return element(); }
@@ -53,11 +32,20 @@ class RepeatedKeyFinder : public nlohmann::json_sax<nlohmann::json> {
   bool end_array() override { return close(); }
   bool key(string_t& name) override {
     frames_.back().key = name;
-    if (!frames_.back().keys.insert(name).second && repeated_.empty()) repeated_ = pointer();
+    if (!frames_.back().keys.insert(name).second) {
+      return stop("the key is given twice in one object (only one value can hold)", pointer());
+    }
     return true;
   }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& e) override {
+    // The value being read when the parser stopped: in an array, the one after the last begun.
+    if (!frames_.empty() && frames_.back().array) frames_.back().index = frames_.back().count;
+    const bool overflow = dynamic_cast<const nlohmann::json::out_of_range*>(&e) != nullptr;
+    return stop(
+        overflow ? fmt::format("a number is out of range (beyond about 1.8e308; byte {})", position)
+                 : std::string("not valid JSON: ") + e.what(),
+        pointer());
   }
 
  private:
@@ -74,8 +62,16 @@ class RepeatedKeyFinder : public nlohmann::json_sax<nlohmann::json> {
   }
   bool open(bool array) {
     element();
+    if (static_cast<int>(frames_.size()) >= kMaxJsonDepth) {
+      return stop(fmt::format("nested deeper than {} levels", kMaxJsonDepth), pointer());
+    }
     frames_.push_back(Frame{array, 0, 0, {}, {}});
     return true;
+  }
+  bool stop(std::string reason, std::string where) {
+    reason_ = std::move(reason);
+    where_ = where.empty() ? "/" : std::move(where);
+    return false;
   }
   bool close() {
     frames_.pop_back();
@@ -95,30 +91,17 @@ class RepeatedKeyFinder : public nlohmann::json_sax<nlohmann::json> {
     return text;
   }
   std::vector<Frame> frames_;
-  std::string repeated_;
+  std::string reason_;
+  std::string where_;
 };
 
 }  // namespace
 
 nlohmann::json parse_user_json(std::string_view text) {
-  check_depth(text);
-  using nlohmann::json;
-  RepeatedKeyFinder finder;
-  json::sax_parse(text, &finder);
-  if (!finder.repeated().empty()) {
-    throw JsonInputError("the key is given twice in one object (only one value can hold)",
-                         finder.repeated());
-  }
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw JsonInputError(std::string("not valid JSON: ") + e.what());
-  } catch (const json::out_of_range& e) {  // a number past a double's range, such as 1e999
-    throw JsonInputError(std::string("a number is out of range (beyond about 1.8e308): ") +
-                         e.what());
-  }
-  return document;
+  UserJsonChecker checker;
+  nlohmann::json::sax_parse(text, &checker);
+  if (checker.found()) throw JsonInputError(checker.reason(), checker.where());
+  return nlohmann::json::parse(text);
 }
 
 }  // namespace gsx::util

@@ -1,8 +1,8 @@
 #pragma once
 // JSON from the user (experiments, scenes): parsed with the checks nlohmann's parser leaves out.
-// Nesting deeper than kMaxJsonDepth is refused before parsing (the parser recurses and would
-// overflow the stack on 100k nested arrays), and so is a key given twice in one object (the
-// parser would keep the last silently: a timestep given twice).
+// Nesting deeper than kMaxJsonDepth is refused before the document is built (destroying 100k
+// nested arrays recurses and would overflow the stack), and so is a key given twice in one object
+// (the parser would keep the last silently: a timestep given twice).
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -13,8 +13,9 @@ namespace gsx::util {
 
 inline constexpr int kMaxJsonDepth = 64;
 
-// A document that is not valid JSON or fails a check above; what() says why, pointer() where (the
-// JSON pointer of a repeated key; "/" when the text as a whole is at fault).
+// A document that is not valid JSON or fails a check above; what() says why, pointer() where: the
+// JSON pointer of the value at fault (a repeated key, the value nested too deep, the number out of
+// range, where the syntax broke); "/" when the text as a whole is at fault.
 class JsonInputError : public std::runtime_error {
  public:
   explicit JsonInputError(const std::string& reason, std::string pointer = "/")

@@ -45,7 +45,20 @@ TEST(UserJson, RefusesAKeyGivenTwiceInOneObject) {
             0u);
   EXPECT_EQ(message_of(R"({"a": [[1, 2], {"k": 1, "k": 2}]})").rfind("/a/1/k:", 0), 0u);
   EXPECT_NE(message_of("{\"a\": [1, 2").find("not valid JSON"), std::string::npos);
-  EXPECT_NE(message_of("{\"a\": 1e999}").find("out of range"), std::string::npos);
+}
+
+// Where: the JSON pointer of the value at fault, not "/" and a byte offset.
+TEST(UserJson, NamesWhereTheValueAtFaultIs) {
+  EXPECT_EQ(message_of(R"({"base": {"shear": {"velocity": 1e999}}})")
+                .rfind("/base/shear/velocity: a number is out of range", 0),
+            0u);
+  EXPECT_EQ(message_of(R"({"sweep": {"s": [1, 2, 1e999]}})").rfind("/sweep/s/2: a number", 0), 0u);
+  EXPECT_EQ(message_of(R"({"a": {"b": [1, }})").rfind("/a/b/1: not valid JSON", 0), 0u);
+  std::string deep = "{\"a\": ";
+  for (int i = 0; i < 70; ++i) deep += "[";
+  const std::string refusal = message_of(deep);
+  EXPECT_EQ(refusal.rfind("/a/0/0/0/0/0/0/0/0", 0), 0u) << refusal;
+  EXPECT_NE(refusal.find("/0: nested deeper than 64 levels"), std::string::npos) << refusal;
 }
 
 }  // namespace

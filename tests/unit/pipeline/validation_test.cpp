@@ -84,13 +84,13 @@ TEST(Validation, SweptValueIsReportedWhereItIsWritten) {
   EXPECT_EQ(p[0].rfind("/sweep/timestep/1: 3e-08 s exceeds", 0), 0u) << p[0];
 }
 
-TEST(Validation, NotJsonIsOneProblemAtTheRoot) {
+TEST(Validation, NotJsonIsOneProblemWhereTheSyntaxBreaks) {
   try {
     parse_experiment("{\"name\": ", "broken.json");
     FAIL();
   } catch (const InvalidExperiment& e) {
     ASSERT_EQ(e.diagnostics().items().size(), 1u);
-    EXPECT_EQ(e.diagnostics().items()[0].path, "/");
+    EXPECT_EQ(e.diagnostics().items()[0].path, "/name");
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos);
   }
 }
