@@ -7,6 +7,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "util/environment_error.hpp"
+#include "util/long_lines.hpp"
 
 namespace gsx::cli {
 
@@ -32,16 +33,16 @@ int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_code) {
     // given as an argument, a value out of range) is a bad command line, whatever CLI11's code.
     return app.exit(e) == 0 ? kOk : kUsage;
   } catch (const UserError& e) {
-    std::cerr << "gsx: error: " << e.what() << "\n";
+    std::cerr << "gsx: error: " << util::with_long_lines_cut(e.what()) << "\n";
     return e.exit_code();
   } catch (const util::EnvironmentError& e) {
-    std::cerr << "gsx: error: " << e.what() << "\n";
+    std::cerr << "gsx: error: " << util::with_long_lines_cut(e.what()) << "\n";
     return kEnvironment;
   } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "gsx: error: " << e.what() << "\n";
+    std::cerr << "gsx: error: " << util::with_long_lines_cut(e.what()) << "\n";
     return kEnvironment;
   } catch (const std::exception& e) {
-    std::cerr << "gsx: internal error: " << e.what() << "\n";
+    std::cerr << "gsx: internal error: " << util::with_long_lines_cut(e.what()) << "\n";
     return kFailure;
   }
   return exit_code;

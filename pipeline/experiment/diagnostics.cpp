@@ -1,9 +1,12 @@
 #include "experiment/diagnostics.hpp"
 
+#include "util/long_lines.hpp"
+
 namespace gsx::experiment {
 
 void Diagnostics::add(std::string path, std::string reason) {
-  items_.push_back({path.empty() ? "/" : std::move(path), std::move(reason)});
+  items_.push_back(
+      {path.empty() ? "/" : util::with_long_lines_cut(path), util::with_long_lines_cut(reason)});
 }
 
 std::string Diagnostics::format(const std::string& source) const {

@@ -84,6 +84,21 @@ TEST(Validation, SweptValueIsReportedWhereItIsWritten) {
   EXPECT_EQ(p[0].rfind("/sweep/timestep/1: 3e-08 s exceeds", 0), 0u) << p[0];
 }
 
+// A megabyte where a protocol name goes is quoted by its start and end, not whole.
+TEST(Validation, AHugeValueIsQuotedCut) {
+  const std::string huge(1 << 20, 'a');
+  try {
+    parse_experiment(R"({"name": "x", "base": {"loading": {"protocol": ")" + huge + R"("}}})",
+                     "huge.json");
+    FAIL();
+  } catch (const InvalidExperiment& e) {
+    const std::string message = e.what();
+    EXPECT_LT(message.size(), 2000u) << message.size();
+    EXPECT_NE(message.find("characters left out"), std::string::npos);
+    EXPECT_NE(message.find("/base/loading/protocol"), std::string::npos);
+  }
+}
+
 TEST(Validation, NotJsonIsOneProblemWhereTheSyntaxBreaks) {
   try {
     parse_experiment("{\"name\": ", "broken.json");
