@@ -62,7 +62,19 @@ void export_liggghts(const ExportArguments& args) {
     auto stage = store.database().prepare(
         "SELECT stage_key FROM run_stages WHERE run_id = ?1 AND role = ?2");
     stage.bind(1, run_id).bind(2, role);
-    if (!stage.step()) throw UserError(fmt::format("run {} has no {} stage", label, role));
+    if (!stage.step()) {
+      auto imported = store.database().prepare(
+          "SELECT 1 FROM run_stages WHERE run_id = ?1 AND role = 'import'");
+      imported.bind(1, run_id);
+      if (imported.step()) {
+        throw UserError(fmt::format("run {} was imported from LIGGGHTS dumps (gsx import): it "
+                                    "has no consolidated gsx layer to export; its dumps are "
+                                    "under {}/imports/",
+                                    label, args.workdir),
+                        kBadInput);
+      }
+      throw UserError(fmt::format("run {} has no {} stage", label, role));
+    }
     stage_key = stage.column_text(0);
   }
   const auto checkpoint = workdir.stages() / stage_key / "layer.ckpt";

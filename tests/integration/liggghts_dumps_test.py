@@ -247,6 +247,11 @@ class LiggghtsDumps(unittest.TestCase):
         self.assertEqual(repaired.returncode, 0, repaired.stdout + repaired.stderr)
         self.assertIn("copied again from", repaired.stderr)
         self.assertEqual(hashlib.sha256(copy.read_bytes()).hexdigest(), sha)
+        # An imported run has no gsx layer to export, and the refusal says so.
+        export = subprocess.run([self.gsx, "export", "liggghts", "-w", str(workdir), "--out",
+                                 str(self.dir / "exported")], capture_output=True, text=True)
+        self.assertEqual(export.returncode, 3, export.stderr)
+        self.assertIn("was imported from LIGGGHTS dumps", export.stderr)
 
     def test_a_name_is_one_kinds_in_a_workdir(self) -> None:
         """An import named as a gsx experiment of the workdir, or the reverse, is refused."""
