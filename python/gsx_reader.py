@@ -178,7 +178,7 @@ class Workdir:
 
     Every call opens the database afresh, so a Workdir may be kept while gsx runs there and each
     call sees what is committed by then. Raises ValueError (naming the path) when there is no
-    such directory or it holds no gsx.sqlite.
+    such directory, it holds no gsx.sqlite, or that file is not a gsx results database.
     """
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
@@ -195,10 +195,16 @@ class Workdir:
         with self._connect() as db:
             try:
                 version = db.execute("PRAGMA user_version").fetchone()[0]
-                db.execute("SELECT count(*) FROM sqlite_master").fetchone()
+                tables = {name for name, in db.execute(
+                    "SELECT name FROM sqlite_master WHERE type IN ('table', 'view')")}
             except sqlite3.DatabaseError as error:
                 raise ValueError(f"{self.database} is not a readable SQLite database: "
                                  f"{error}") from error
+        missing = sorted({"experiments", "runs", "stages"} - tables)
+        if missing:
+            raise ValueError(f"{self.database} is not a gsx results database (it has no table "
+                             f"{', '.join(missing)}): emptied or damaged, or not written by gsx; "
+                             f"gsx run rebuilds it from the stage directories")
         if version > SCHEMA_VERSION:
             warnings.warn(f"{self.database} has schema version {version}, newer than this "
                           f"reader's {SCHEMA_VERSION}; newer columns are read, their meaning "

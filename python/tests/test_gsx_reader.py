@@ -248,6 +248,11 @@ class ReadsWorkdirTest(unittest.TestCase):
             with self.assertRaisesRegex(ValueError, "is not a readable SQLite database"):
                 Workdir(root / "junk")
             self.assertEqual(sorted(p.name for p in (root / "junk").iterdir()), ["gsx.sqlite"])
+            (root / "emptied").mkdir()
+            (root / "emptied" / "gsx.sqlite").write_bytes(b"")
+            with self.assertRaisesRegex(ValueError, "is not a gsx results database .*"
+                                                    "experiments, runs, stages"):
+                Workdir(root / "emptied")
 
 
 class SnapshotFileTest(unittest.TestCase):
