@@ -37,6 +37,8 @@ void add_cancel_command(CLI::App& app, int& exit_code) {
         }
       }
       scheduler.cancel(live);
+    } catch (const exec::SchedulerMissing& e) {
+      throw UserError(e.what(), kEnvironment);
     } catch (const exec::SchedulerUnavailable& e) {
       throw UserError(e.what(), kFailure);
     }

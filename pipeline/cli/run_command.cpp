@@ -154,6 +154,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       summary = exec::run_experiment(experiment, plan, workdir, run_options, *executor);
     } catch (const exec::WorkdirLocked& e) {
       throw UserError(e.what(), kLocked);
+    } catch (const exec::SchedulerMissing& e) {
+      throw UserError(e.what() + std::string("; nothing was submitted"), kEnvironment);
     } catch (const exec::SchedulerUnavailable& e) {
       throw UserError(e.what() + std::string("; nothing more was submitted"), kFailure);
     }

@@ -13,7 +13,7 @@ namespace {
 CommandOutput run_slurm(const std::vector<std::string>& argv) {
   CommandOutput output = run_command(argv);
   if (output.exit_code == 127) {
-    throw SchedulerUnavailable(
+    throw SchedulerMissing(
         fmt::format("cannot run {}: is SLURM installed on this machine?", argv.front()));
   }
   return output;

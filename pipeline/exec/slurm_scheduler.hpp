@@ -38,6 +38,12 @@ class SchedulerUnavailable : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// The scheduler's commands cannot be started at all (SLURM not installed, not on PATH): the
+// machine's failure, not the scheduler's (exit code kEnvironment where it stops a command).
+class SchedulerMissing : public SchedulerUnavailable {
+ public:
+  using SchedulerUnavailable::SchedulerUnavailable;
+};
 
 // The text of the batch script every job runs: it executes its arguments, so nothing the user
 // wrote is ever parsed by a shell.

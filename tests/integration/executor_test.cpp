@@ -237,6 +237,15 @@ TEST_F(Executor, AStageWhoseOutputCannotBeIngestedFailsAloneAndRerunRecomputesIt
   EXPECT_EQ(dump_results(w / "gsx.sqlite"), results);
 }
 
+// SLURM asked for where it is not installed: the machine's failure (exit 5), nothing submitted.
+TEST_F(Executor, TheSlurmExecutorWithoutSlurmIsAnEnvironmentFailure) {
+  const fs::path w = root_ / "w";
+  const auto result = run(w, {"--executor", "slurm"}, {{"PATH", "/nonexistent"}});
+  EXPECT_EQ(result.exit_code, 5) << result.output;
+  EXPECT_NE(result.output.find("is SLURM installed on this machine?"), std::string::npos)
+      << result.output;
+}
+
 TEST_F(Executor, SecondRunOnALockedWorkdirRefuses) {
   const fs::path w = root_ / "w";
   const pid_t first = start_process({kGsx, "run", experiment_.string(), "--workdir", w.string(),
