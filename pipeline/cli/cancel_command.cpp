@@ -20,15 +20,16 @@ void add_cancel_command(CLI::App& app, int& exit_code) {
     if (!std::filesystem::is_directory(dir.root)) {
       throw UserError(fmt::format("--workdir {}: no such directory", dir.root.string()), kUsage);
     }
-    const auto recorded = exec::unfinished_slurm_jobs(dir.stages());
-    if (recorded.empty()) {
-      fmt::print("no SLURM job of an unfinished stage is recorded in {}\n", dir.root.string());
-      exit_code = kOk;
-      return;
-    }
     const exec::SlurmScheduler scheduler;
     std::vector<std::string> live;
     try {
+      exec::rebuild_unreadable_slurm_jobs(dir.stages(), scheduler);
+      const auto recorded = exec::unfinished_slurm_jobs(dir.stages());
+      if (recorded.empty()) {
+        fmt::print("no SLURM job of an unfinished stage is recorded in {}\n", dir.root.string());
+        exit_code = kOk;
+        return;
+      }
       const auto states = scheduler.job_states();
       for (const auto& [key, record] : recorded) {
         const auto state = states.find(record.job_id);

@@ -23,11 +23,14 @@ namespace {
 // Stages of this workdir still queued or running as SLURM jobs would run twice if the local
 // executor started them too. Where no scheduler answers (a laptop after an rsync), none is.
 void refuse_if_queued_on_slurm(const exec::Workdir& workdir) {
-  const auto recorded = exec::unfinished_slurm_jobs(workdir.stages());
-  if (recorded.empty()) return;
   std::map<std::string, std::string> states;
+  std::map<std::string, exec::SlurmJobRecord> recorded;
   try {
-    states = exec::SlurmScheduler().job_states();
+    const exec::SlurmScheduler scheduler;
+    exec::rebuild_unreadable_slurm_jobs(workdir.stages(), scheduler);
+    recorded = exec::unfinished_slurm_jobs(workdir.stages());
+    if (recorded.empty()) return;
+    states = scheduler.job_states();
   } catch (const exec::SchedulerUnavailable&) {
     return;
   }

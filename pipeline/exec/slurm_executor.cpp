@@ -39,6 +39,7 @@ SlurmExecutor::SlurmExecutor(experiment::SlurmSettings settings,
     : settings_(std::move(settings)), worker_command_(std::move(worker_command)) {}
 
 void SlurmExecutor::adopt(Orchestrator& run) {
+  rebuild_unreadable_slurm_jobs(run.workdir().stages(), scheduler_);
   const auto states = scheduler_.job_states();
   for (std::size_t i = 0; i < run.plan().size(); ++i) {
     if (run.state(i) != StageStatus::pending) continue;

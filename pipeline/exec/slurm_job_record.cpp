@@ -1,7 +1,10 @@
 #include "exec/slurm_job_record.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <nlohmann/json.hpp>
 
+#include "exec/slurm_scheduler.hpp"
 #include "stages/manifest.hpp"
 #include "util/atomic_file.hpp"
 
@@ -25,6 +28,30 @@ void write_slurm_job(const std::filesystem::path& stage_dir, const SlurmJobRecor
                                 {"depends_on", record.depends_on},
                                 {"submitted_at", record.submitted_at}};
   util::write_file_atomically(stage_dir / kSlurmJobFile, document.dump(2) + "\n");
+}
+
+std::vector<std::string> rebuild_unreadable_slurm_jobs(const std::filesystem::path& stages_dir,
+                                                       const SlurmScheduler& scheduler) {
+  std::vector<std::filesystem::path> unreadable;
+  if (!std::filesystem::is_directory(stages_dir)) return {};
+  for (const auto& entry : std::filesystem::directory_iterator(stages_dir)) {
+    if (std::filesystem::exists(entry.path() / stages::kManifestFile)) continue;
+    if (std::filesystem::exists(entry.path() / kSlurmJobFile) && !read_slurm_job(entry.path())) {
+      unreadable.push_back(entry.path());
+    }
+  }
+  if (unreadable.empty()) return {};
+  const auto live = scheduler.live_jobs_by_directory();
+  std::vector<std::string> rebuilt;
+  for (const auto& dir : unreadable) {
+    const auto job = live.find(dir.lexically_normal());
+    if (job == live.end()) continue;
+    write_slurm_job(dir, {job->second, {}, "unknown (record rebuilt from the scheduler)"});
+    spdlog::warn("{}: its job record was unreadable; rebuilt from the scheduler (job {})",
+                 dir.string(), job->second);
+    rebuilt.push_back(job->second);
+  }
+  return rebuilt;
 }
 
 std::map<std::string, SlurmJobRecord> unfinished_slurm_jobs(

@@ -128,6 +128,25 @@ std::map<std::string, std::string> SlurmScheduler::job_states() const {
   return states;
 }
 
+std::map<std::filesystem::path, std::string> SlurmScheduler::live_jobs_by_directory() const {
+  const CommandOutput output =
+      run_slurm({"squeue", "--me", "--noheader", "--array", "--format=%i|%T|%Z"});
+  if (!output.ok()) {
+    throw SchedulerUnavailable("squeue cannot list the jobs: " + first_line(output.err));
+  }
+  std::map<std::filesystem::path, std::string> jobs;
+  std::istringstream in(output.out);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto first = line.find('|');
+    const auto second = line.find('|', first == std::string::npos ? first : first + 1);
+    if (second == std::string::npos) continue;
+    if (!slurm_state_is_live(line.substr(first + 1, second - first - 1))) continue;
+    jobs[std::filesystem::path(line.substr(second + 1)).lexically_normal()] = line.substr(0, first);
+  }
+  return jobs;
+}
+
 SlurmJobEnd SlurmScheduler::job_end(const std::string& job_id) const {
   const CommandOutput output = run_slurm({"scontrol", "--oneliner", "show", "job", job_id});
   if (!output.ok()) return {};  // forgotten (older than MinJobAge, or a restarted controller)

@@ -61,6 +61,9 @@ class SlurmScheduler {
   std::string submit(const SlurmSubmission& submission) const;
   // State of every job of this user the scheduler remembers, by job id.
   std::map<std::string, std::string> job_states() const;
+  // The pending or running jobs of this user by their working directory (a stage's, --chdir):
+  // where a stage's job record was lost, the scheduler still says which job runs it.
+  std::map<std::filesystem::path, std::string> live_jobs_by_directory() const;
   // How a job ended, from scontrol (state "" when the scheduler no longer knows it).
   SlurmJobEnd job_end(const std::string& job_id) const;
   void cancel(const std::vector<std::string>& job_ids) const;

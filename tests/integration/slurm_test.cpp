@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "gsx_process.hpp"
+#include "util/atomic_file.hpp"
 
 namespace gsx::testing {
 namespace {
@@ -211,20 +212,28 @@ TEST_F(Slurm, ASecondRunWhileJobsArePendingSubmitsNothingTwice) {
   const auto first = synthetic(e, w);
   ASSERT_EQ(first.exit_code, 0) << first.output;
   ASSERT_EQ(count(first.output, "submitted: "), 10u) << first.output;
+  // A job record cut short is rebuilt from the scheduler (the job's working directory is the
+  // stage's) before anything is submitted.
+  const fs::path pack = stage_of_kind(w, "pack");
+  const std::string pack_job = job_of(pack);
+  util::write_file_atomically(pack / "slurm_job.json", "{\"job_id\": ");
   const auto second = synthetic(e, w);
   ASSERT_EQ(second.exit_code, 0) << second.output;
   EXPECT_EQ(count(second.output, "submitted: "), 0u) << second.output;
   EXPECT_EQ(count(second.output, "is PENDING; not submitted again"), 10u) << second.output;
+  EXPECT_NE(second.output.find("rebuilt from the scheduler (job " + pack_job + ")"),
+            std::string::npos)
+      << second.output;
   const auto status = run_process({kSynthetic, "status", "--workdir", w.string()});
   EXPECT_EQ(count(status.output, "queued"), 10u) << status.output;
   EXPECT_NE(status.output.find("slurm job " + job_of(stage_of_kind(w, "pack")) + " PENDING"),
             std::string::npos)
       << status.output;
+  util::write_file_atomically(pack / "slurm_job.json", "not json");  // gsx cancel finds it too
   const auto cancel = run_process({kSynthetic, "cancel", "--workdir", w.string()});
   EXPECT_EQ(cancel.exit_code, 0) << cancel.output;
   EXPECT_NE(cancel.output.find("cancelled 10 job(s)"), std::string::npos) << cancel.output;
-  EXPECT_TRUE(
-      wait_for([&] { return job_state(job_of(stage_of_kind(w, "pack"))) == "CANCELLED"; }, 30s));
+  EXPECT_TRUE(wait_for([&] { return job_state(pack_job) == "CANCELLED"; }, 30s));
 }
 
 TEST_F(Slurm, AnOrchestratorKilledAfterSubmittingIsCompletedByTheNextRun) {
