@@ -14,6 +14,11 @@ SELECT experiment, run_label, event_class, signal, events, scored,
        mean_dip, dip_lo, dip_hi, null_mean_dip, mean_recovery
   FROM run_epoch_statistics
  WHERE (:experiment IS NULL OR experiment = :experiment) AND (:run IS NULL OR run_label = :run)
+   -- the newest recording of each experiment only: an experiment recorded again (its file
+   -- edited) shares its stages with the earlier versions, whose rows would repeat
+   AND run_id IN (SELECT r.run_id FROM runs r JOIN experiments e USING (experiment_id)
+                   WHERE e.last_run_at = (SELECT max(last_run_at) FROM experiments
+                                           WHERE name = e.name))
    AND (:class IS NULL OR event_class = :class) AND (:signal IS NULL OR signal = :signal)
  ORDER BY run_id, CASE event_class WHEN 'major' THEN 0 WHEN 'intermediate' THEN 1
                   WHEN 'micro' THEN 2 ELSE 3 END, signal;

@@ -12,5 +12,10 @@ SELECT experiment, run_label, score, horizon * 1e6 AS horizon_us, positives, neg
        lead_q1 * 1e6 AS lead_q1_us, lead_q3 * 1e6 AS lead_q3_us
   FROM run_precursor_skill
  WHERE (:experiment IS NULL OR experiment = :experiment) AND (:run IS NULL OR run_label = :run)
+   -- the newest recording of each experiment only: an experiment recorded again (its file
+   -- edited) shares its stages with the earlier versions, whose rows would repeat
+   AND run_id IN (SELECT r.run_id FROM runs r JOIN experiments e USING (experiment_id)
+                   WHERE e.last_run_at = (SELECT max(last_run_at) FROM experiments
+                                           WHERE name = e.name))
    AND (:score IS NULL OR score = :score)
  ORDER BY run_id, score, horizon;

@@ -6,13 +6,16 @@
 -- their Wilson intervals and the null at random stick times), z-bar's dip less the null's, and
 -- b-bar's stick slope are those of claims_epoch.sql and claims_stick_trends.sql for the major
 -- slips; the AUC is b-bar's detrended precursor score beside mu's at :horizon_us.
--- Runs of the experiment's newest recording only; plate_mass (kg; NULL: its grains') tells
+-- Runs of the experiment's newest recording whose events stage is done (a run still shearing has
+-- no statistics yet, not zero slips); plate_mass (kg; NULL: its grains') tells
 -- runs apart that differ in their top plate too (experiments/plate_mass_scaled.json).
 -- Parameters: :experiment, :horizon_us (e.g. 100).
 WITH newest AS (
   SELECT r.run_id FROM runs r JOIN experiments e USING (experiment_id)
    WHERE (:experiment IS NULL OR e.name = :experiment)
      AND e.last_run_at = (SELECT max(last_run_at) FROM experiments WHERE name = e.name)
+     AND r.run_id IN (SELECT rs.run_id FROM run_stages rs JOIN stages s USING (stage_key)
+                       WHERE rs.role = 'events' AND s.status = 'done')
 ), own AS (
   SELECT run_id, run_label, avg(inertial_number) AS inertial_number,
          max(time) - min(time) AS duration,
