@@ -11,6 +11,7 @@
 #include <cmath>
 #include <set>
 
+#include "report/query_table.hpp"
 #include "report/report_page.hpp"
 #include "store/results_store.hpp"
 #include "util/atomic_file.hpp"
@@ -207,6 +208,37 @@ TEST_F(Report, NamesTheRunWhoseDataIsMissingAndDrawsTheOthers) {
   const std::set<std::string> names = drawn(r);
   EXPECT_TRUE(names.contains("fig5_I"));
   EXPECT_TRUE(names.contains("fig2ab_III"));
+}
+
+// An experiment recorded again (its file edited, the stages shared) is read once: the claims
+// queries take its newest recording, so that no stacked profile repeats its bins.
+TEST_F(Report, AnExperimentRecordedAgainIsReadOnce) {
+  const auto bins = [&] {
+    auto store = store::ResultsStore::open_read_only(root / "gsx.sqlite");
+    return run_query(store.database(),
+                     query_file("claims_epoch_profiles.sql", {{"experiment", "synthetic"},
+                                                              {"run", "I"},
+                                                              {"signal", "b_mean"},
+                                                              {"alignment", "normalised"}}))
+        .rows();
+  };
+  const std::size_t once = bins();
+  ASSERT_EQ(once, 3u);
+  {
+    auto store = store::ResultsStore::open_for_writing(root / "gsx.sqlite");
+    store::Database& db = store.database();
+    db.execute(
+        "INSERT INTO experiments VALUES (2, 'synthetic', 'h2', '{\"name\": \"synthetic\"}', "
+        "'synthetic.json', '2026-01-02T00:00:00Z', '2026-01-02T00:00:00Z')");
+    db.execute(
+        "INSERT INTO runs SELECT run_id + 4, 2, run_label, sample_label, protocol, "
+        "confining_stress, normal_force, shear_velocity, n_particles, seed, lx, ly, lz, "
+        "config_json FROM runs WHERE experiment_id = 1");
+    db.execute(
+        "INSERT INTO run_stages SELECT run_id + 4, role, stage_key FROM run_stages "
+        "WHERE run_id <= 4");
+  }
+  EXPECT_EQ(bins(), once);
 }
 
 // A particle file cut at a row boundary still parses; its SHA-256 names it, and its figure alone
